@@ -22,6 +22,8 @@ struct Lame {
 };
 Lame lame(double E, double nu) { return {E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))}; }
 
+double shear_modulus(double E, double nu) { return lame(E, nu).mu; }
+
 // P-wave modulus of an isotropic elastic material in each stress mode.
 double p_wave_modulus(double E, double nu, StressMode mode) {
     switch (mode) {
@@ -198,6 +200,7 @@ void update_null(PointBatch& b) {
     for (int p = 0; p < b.n; ++p) {
         for (int k = 0; k < 6; ++k) b.stress[6 * p + k] = 0;
         b.modulus[p] = 0;   // no stiffness: no time step limit
+        if (b.shear_modulus) b.shear_modulus[p] = 0;
         if (b.damping_ratio) b.damping_ratio[p] = 0;
         if (b.d_zz) b.d_zz[p] = 0;
     }
@@ -218,6 +221,7 @@ void update_isolin(const Material& m, PointBatch& b) {
         hooke_increment(m.E, m.nu, b.mode, D, b.dt, ds);
         if (b.d_zz) b.d_zz[p] = b.mode == StressMode::PlaneStress ? elastic_d_zz(m.nu, D) : 0;
         b.modulus[p] = M;
+        if (b.shear_modulus) b.shear_modulus[p] = shear_modulus(m.E, m.nu);
         if (!damped) {
             for (int k = 0; k < 6; ++k) s[k] += ds[k];
             if (b.damping_ratio) b.damping_ratio[p] = 0;
@@ -291,6 +295,7 @@ void update_isoten(const Material& m, PointBatch& b) {
             }
         }
         b.modulus[p] = M;   // taut: the elastic wave speed (slack: conservative)
+        if (b.shear_modulus) b.shear_modulus[p] = shear_modulus(m.E, m.nu);
         if (b.damping_ratio) b.damping_ratio[p] = 0;
         if (b.d_zz) b.d_zz[p] = b.mode == StressMode::PlaneStress ? elastic_d_zz(m.nu, D) : 0;
     }
@@ -358,6 +363,10 @@ void update_mooney_rivlin(const Material& m, PointBatch& b) {
             M = std::max(M, dtau - tau);
         }
         b.modulus[p] = M;
+        // mu = 0: the tangent's shear part at large stretch is not bounded by mu0, and with
+        // lambda = M the bound holds whatever it is (a nearly incompressible solid: 2 mu0 / M0 =
+        // (1 - 2 NU) / (1 - NU) < 0.08, so little is given away)
+        if (b.shear_modulus) b.shear_modulus[p] = 0;
         if (b.damping_ratio) b.damping_ratio[p] = dte > 0 ? beta / dte : 0;
     }
 }
@@ -488,6 +497,9 @@ void update_foam(const Material& m, const std::vector<FunctionXY>& functions, Po
         for (double& x : sig) x *= g;
         from_principal(sig, N, s);
         b.modulus[p] = g * M;
+        // no Poisson coupling: C_t <= M 1 on strains (normal slopes <= M, the shear terms are
+        // secants of the same curves), i.e. lambda = 0, 2 mu = M
+        if (b.shear_modulus) b.shear_modulus[p] = 0.5 * g * M;
         if (b.damping_ratio) b.damping_ratio[p] = 0;
     }
 }
@@ -626,6 +638,7 @@ void update_isopla(const Material& m, const std::vector<FunctionXY>& functions, 
             }
         }
         b.modulus[p] = M;
+        if (b.shear_modulus) b.shear_modulus[p] = G;   // elastic (the plastic tangent is softer)
         if (b.damping_ratio) b.damping_ratio[p] = 0;
         if (b.d_zz && b.mode != StressMode::PlaneStress) b.d_zz[p] = 0;
     }

@@ -59,10 +59,12 @@
 // MEM3: the constant-strain triangle.
 //
 // Thickness: constant (no thinning from D_zz); the stable step uses the current geometry.
-// Stable step: dt = L_s / c, c = sqrt(M / rho), L_s = A / (longest side) for quads and
-// 2 A / (longest side) for triangles (LS-DYNA's default, ISDO = 0), times the damping factor
-// sqrt(1 + r^2) - r of thesis eq. B.22; shells also keep their rotational modes stable
-// (see rotational_step).
+// Stable step: 2 / omega with an upper bound on the element's highest frequency, as the solids
+// (solid8.cpp; Irons & Treharne 1971: it bounds the mesh's), times the damping factor
+// sqrt(1 + r^2) - r of thesis eq. B.22 (see quad_bound / tri_in_plane_bound). The classical
+// L_s / c (L_s = A / longest side, LS-DYNA's ISDO = 0) is exceeded by a lone quad 1.22 times at
+// NU = 0.49, and the BLT quad's coupled w - rotation shear mode exceeded it at any NU
+// (docs/theory-fe.md section 9); the L_s / c step remains the B.20 damping's Courant step.
 #include "solver/fe/shell.hpp"
 
 #include <algorithm>
@@ -265,6 +267,78 @@ double initial_damping_ratio(const Material& m, double dte) {
     return dte > 0 ? m.damp_coef / dte : 0;
 }
 inline double damped(double dte, double r) { return r > 0 ? dte * (std::sqrt(1 + r * r) - r) : dte; }
+
+// Largest eigenvalue of the 2x2 [[a, b], [b, c]].
+inline double max_eig2(double a, double b, double c) { return 0.5 * (a + c) + std::hypot(0.5 * (a - c), b); }
+
+// omega^2 rho bounds of a quad (element frame), lumped mass rho t A / 4 per node and rotational
+// inertia alpha rho t A / 4. With G' = sum_I (b1, b2)_I (b1, b2)_I^T, lambda = NU M, mu = (1 - NU) M / 2
+// (plane stress), each strain is a linear map of the nodal velocities whose mass-weighted norm
+// Cauchy-Schwarz bounds:
+//   in-plane  4 (lambda tr G' + 2 mu g') + HOURGLASS_PAR M b.b (gamma.gamma + z_gamma^2 b.b) / 2
+//   out of plane (shells) a0 + a1 / alpha:
+//     shear  gamma_s = sum w_I b_I + mean rotation:          kappa mu (4 g' + 1 / alpha)
+//     bending, curvature sym(sum psi_I (x) b_I):            t^2 (lambda tr G' + 2 mu g') / (3 alpha)
+//     w hourglass q = gamma . (w + (x theta_y - y theta_x) / 2), k = r kappa mu t^3 A bb^2 / 12:
+//                                                           r kappa mu t^2 bb^2 (4 gg + sum g^2 r^2 / alpha) / 12
+//     rotation hourglasses, k = r M t^3 A bb / 192:         r M t^2 bb gg / (48 alpha)
+// (g' = lambda_max(G'), gg = gamma.gamma). The flat element's in-plane and out-of-plane motions
+// do not couple (the warping link's z_gamma is counted in-plane), so omega^2 <= their maximum.
+struct QuadBound {
+    double in = 0, a0 = 0, a1 = 0;
+    double out(double alpha) const { return a0 + a1 / alpha; }
+};
+QuadBound quad_bound(const Quad& q, double M, double nu, double t, double r, bool shell) {
+    const double mu = 0.5 * (1 - nu) * M, lam = nu * M;
+    double s11 = 0, s22 = 0, s12 = 0, gg = 0, ggr = 0;
+    for (int i = 0; i < 4; ++i) {
+        s11 += q.b1[i] * q.b1[i];
+        s22 += q.b2[i] * q.b2[i];
+        s12 += q.b1[i] * q.b2[i];
+        gg += q.g[i] * q.g[i];
+        ggr += q.g[i] * q.g[i] * (q.x[i] * q.x[i] + q.y[i] * q.y[i]);
+    }
+    const double tr = s11 + s22, gmax = max_eig2(s11, s12, s22);
+    QuadBound b;
+    b.in = 4 * (lam * tr + 2 * mu * gmax) + 0.5 * r * M * q.bb * (gg + q.zg * q.zg * q.bb);
+    if (shell) {
+        const double bb2 = q.bb * q.bb;
+        b.a0 = kKappa * mu * 4 * gmax + r * kKappa * mu * t * t * bb2 * 4 * gg / 12;
+        b.a1 = kKappa * mu + t * t * (lam * tr + 2 * mu * gmax) / 3 + r * kKappa * mu * t * t * bb2 * ggr / 12 +
+               r * M * t * t * q.bb * gg / 48;
+    }
+    return b;
+}
+// The quad's rotational inertia factor: the smallest alpha >= t^2 / 12 that keeps the out-of-plane
+// bound under the in-plane one (rotational inertia scaling: the rotations never set the step);
+// where no alpha can (a0 >= in), the old rule max(t^2 / 12, A / 8).
+double quad_alpha(const QuadBound& b, double t, double area) {
+    const double phys = t * t / 12;
+    if (b.in > b.a0 * (1 + 1e-9)) return std::max(phys, b.a1 / (b.in - b.a0));
+    return std::max(phys, area / 8);
+}
+// Triangles (one strain, mass rho t A / 3): 3 (lambda tr G' + 2 mu g').
+double tri_in_plane_bound(const Tri& tr, double M, double nu) {
+    const double mu = 0.5 * (1 - nu) * M, lam = nu * M;
+    double s11 = 0, s22 = 0, s12 = 0;
+    for (int i = 0; i < 3; ++i) {
+        s11 += tr.b1[i] * tr.b1[i];
+        s22 += tr.b2[i] * tr.b2[i];
+        s12 += tr.b1[i] * tr.b2[i];
+    }
+    return 3 * (lam * (s11 + s22) + 2 * mu * max_eig2(s11, s12, s22));
+}
+// 2 / omega from omega^2 rho, then B.22 with r = beta / dt_courant rescaled to this step.
+inline double bounded_step(double w2rho, double rho, double ratio, double dt_courant) {
+    if (!(w2rho > 0) || !(rho > 0)) return kInf;
+    const double dte = 2 / std::sqrt(w2rho / rho);
+    return damped(dte, ratio > 0 && dt_courant > 0 ? ratio * dt_courant / dte : 0);
+}
+// The quad's own rotational inertia factor (ElementBlock::rot_alpha, set with the lumped mass).
+inline double element_alpha(const KernelContext& ctx, int e, double t, double area) {
+    const auto& a = ctx.block.rot_alpha;
+    return a.empty() ? std::max(t * t / 12, area / 8) : a[static_cast<std::size_t>(e)];
+}
 
 // Rotational inertia factor alpha (I = alpha m_node, m_node = element mass / nodes). The
 // transverse shear couples a uniform rotation of the element's nodes with stiffness
@@ -561,10 +635,9 @@ BatchResult quad_forces(const KernelContext& ctx, int begin, int end, const doub
                 q.f.global(ml, mo + 3 * i);
             }
         }
-        double dt2 = courant2(A / longest_side<4>(p), Mmax, S.rho);
-        if constexpr (kShell)
-            dt2 = std::min(dt2, rotational_step2(true, Mmax, 0.5 * (1 - S.nu) * Mmax, S.rho, t, A, q.bb));
-        st.dt_crit[static_cast<std::size_t>(e)] = damped(std::sqrt(dt2), rmax);
+        const QuadBound qb = quad_bound(q, Mmax, S.nu, t, S.r_hg, kShell);
+        const double w2 = kShell ? std::max(qb.in, qb.out(element_alpha(ctx, e, t, A))) : qb.in;
+        st.dt_crit[static_cast<std::size_t>(e)] = bounded_step(w2, S.rho, rmax, S.damped ? dte[j * np] : 0);
     }
     return {};
 }
@@ -768,10 +841,12 @@ BatchResult tri_forces(const KernelContext& ctx, int begin, int end, const doubl
         }
         double bb = 0;
         for (int i = 0; i < 3; ++i) bb += tr.b1[i] * tr.b1[i] + tr.b2[i] * tr.b2[i];
-        double dt2 = courant2(2 * A / longest_side<3>(p), Mmax, S.rho);
+        const double w2 = tri_in_plane_bound(tr, Mmax, S.nu);
+        double step = bounded_step(w2, S.rho, rmax, S.damped ? dte[j * np] : 0);
         if constexpr (kShell)
-            dt2 = std::min(dt2, rotational_step2(false, Mmax, 0.5 * (1 - S.nu) * Mmax, S.rho, t, A, bb));
-        st.dt_crit[static_cast<std::size_t>(e)] = damped(std::sqrt(dt2), rmax);
+            step = std::min(step, damped(std::sqrt(rotational_step2(false, Mmax, 0.5 * (1 - S.nu) * Mmax, S.rho, t, A, bb)),
+                                         rmax));
+        st.dt_crit[static_cast<std::size_t>(e)] = step;
     }
     return {};
 }
@@ -786,23 +861,29 @@ void surface_time_steps(const KernelContext& ctx, const double* x, BlockState& s
     for (int e = 0; e < ctx.block.count; ++e) {
         const double* p[NN];
         gather(x, ctx.block.nodes.data() + static_cast<std::size_t>(e) * NN, NN, p);
-        double area = 0, bb = 0;
+        // the Courant step L_s / c is what the B.20 damping is defined with
+        const double hg = ctx.hourglass ? ctx.property.hourglass : 0;
+        double dt = kInf;
         if constexpr (NN == 4) {
             Quad q;
             if (!quad_geometry<false>(p, q)) continue;
-            area = q.area;
-            bb = q.bb;
+            const double dtc = std::sqrt(courant2(q.area / longest_side<4>(p), M, rho));
+            const QuadBound qb = quad_bound(q, M, nu, t, hg, kShell);
+            const double w2 = kShell ? std::max(qb.in, qb.out(element_alpha(ctx, e, t, q.area))) : qb.in;
+            dt = bounded_step(w2, rho, initial_damping_ratio(ctx.material, dtc), dtc);
         } else {
             Tri tr;
             if (!tri_geometry(p, tr)) continue;
-            area = tr.area;
+            const double dtc = std::sqrt(courant2(2 * tr.area / longest_side<3>(p), M, rho));
+            const double r = initial_damping_ratio(ctx.material, dtc);
+            double bb = 0;
             for (int i = 0; i < 3; ++i) bb += tr.b1[i] * tr.b1[i] + tr.b2[i] * tr.b2[i];
+            dt = bounded_step(tri_in_plane_bound(tr, M, nu), rho, r, dtc);
+            if constexpr (kShell)
+                dt = std::min(dt, damped(std::sqrt(rotational_step2(false, M, 0.5 * (1 - nu) * M, rho, t, tr.area, bb)),
+                                         r));
         }
-        const double Ls = (NN == 4 ? 1 : 2) * area / longest_side<NN>(p);
-        double dt2 = courant2(Ls, M, rho);
-        if constexpr (kShell) dt2 = std::min(dt2, rotational_step2(NN == 4, M, 0.5 * (1 - nu) * M, rho, t, area, bb));
-        const double dte = std::sqrt(dt2);
-        st.dt_crit[static_cast<std::size_t>(e)] = damped(dte, initial_damping_ratio(ctx.material, dte));
+        st.dt_crit[static_cast<std::size_t>(e)] = dt;
     }
 }
 
@@ -882,13 +963,26 @@ void compute_rotational_inertia(FeModel& fe, const std::vector<FunctionXY>& func
         const KernelContext ctx = kernel_context(fe, functions, b);
         const int nn = quad ? 4 : 3;
         const double t = ctx.property.thickness;
+        const double M0 = initial_modulus(ctx.material, functions, StressMode::PlaneStress);
+        const double nu = std::clamp(ctx.material.nu, 0.0, 0.5);
+        const double hg = ctx.hourglass ? ctx.property.hourglass : 0;
+        std::vector<double>& alphas = fe.blocks[static_cast<std::size_t>(b)].rot_alpha;
+        alphas.assign(quad ? static_cast<std::size_t>(blk.count) : 0, 0.0);
         for (int e = 0; e < blk.count; ++e) {
             const double vol = std::abs(element_volume(ctx, e, fe.x0.data()));
             const double area = t > 0 ? vol / t : 0;
+            double alpha = rot_alpha(quad, t, area);
+            if (quad) {
+                const double* p[4];
+                gather(fe.x0.data(), blk.nodes.data() + static_cast<std::size_t>(e) * 4, 4, p);
+                Quad q;
+                if (quad_geometry<false>(p, q)) alpha = quad_alpha(quad_bound(q, M0, nu, t, hg, true), t, area);
+                alphas[static_cast<std::size_t>(e)] = alpha;
+            }
             // Selective mass scaling multiplies the element's density: its rotations must follow, or
             // their frequency would not drop with the translational ones (unstable beyond f ~ 1.2).
             const double scale = blk.mass_scale.empty() ? 1.0 : blk.mass_scale[static_cast<std::size_t>(e)];
-            const double inertia = scale * ctx.material.density * vol / nn * rot_alpha(quad, t, area);
+            const double inertia = scale * ctx.material.density * vol / nn * alpha;
             for (int k = 0; k < nn; ++k)
                 fe.rot_inertia[static_cast<std::size_t>(blk.nodes[static_cast<std::size_t>(e * nn + k)])] += inertia;
         }

@@ -38,10 +38,20 @@
 // unrotated frame sigma^ = R^T sigma R, which is what BlockState::stress stores for them
 // (sigma = R sigma^ R^T is formed for the forces only).
 //
-// Time step: dt_e = L_c / c, c = sqrt(M / density) with M the material's P-wave modulus,
-// L_c = V / A_max (largest face area) for hexahedra (the LS-DYNA characteristic length), the
-// smallest altitude 3 V / A_max for tetrahedra; with damping dt = dt_e (sqrt(1 + r^2) - r)
-// (thesis eq. B.22, r from the material).
+// Time step: an upper bound on the element's highest frequency with its lumped mass rho V / n
+// per node, which bounds the whole mesh's (Irons & Treharne 1971). The strain of nodal
+// velocities u_I is eps = sym(sum_I u_I (x) b_I) / V with b_I = dV/dx_I, so with G = sum_I b_I b_I^T
+//   tr eps <= sqrt(tr G) |u| / V (Cauchy-Schwarz),   eps : eps <= lambda_max(G) |u|^2 / V^2,
+// and u^T K u = V eps : C : eps <= V (max(lambda, 0) (tr eps)^2 + 2 mu eps : eps) with lambda = M - 2 mu
+// (PointBatch::shear_modulus) give
+//   omega^2 <= n max(lambda tr G + 2 mu g, kappa M tr G) / (rho V^2),   dt_e = 2 / omega,
+// g >= lambda_max(G) Gershgorin's bound. The second term is the FB hourglass modes' (one-point
+// hexahedron, HOURGLASS_PAR = kappa); for a parallelepiped they are orthogonal to the uniform
+// strains and the maximum, not the sum, is exact. The bound is attained by a lone element
+// (its uniform expansion) and by a free corner nearly (docs/theory-fe.md section 9: the classical
+// L_c / c with L_c = V / A_max, which the B.20 damping still uses as the element's Courant step,
+// is up to 1.7 times too long at NU = 0.499). With damping dt = dt_e (sqrt(1 + r^2) - r) (thesis
+// eq. B.22), r = beta / dt_e from the material's ratio beta / dt_Courant.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -75,6 +85,14 @@ template <class T>
 OCC_INLINE T dot(const T* a, const T* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 template <class T>
 OCC_INLINE T vmax(T a, T b) { return a > b ? a : b; }
+// Square root of a double or of every lane of a GCC vector.
+inline double vsqrt_any(double a) { return std::sqrt(a); }
+template <class T>
+OCC_INLINE T vsqrt_any(T a) {
+    T r;
+    for (int l = 0; l < static_cast<int>(sizeof(T) / sizeof(double)); ++l) r[l] = __builtin_sqrt(a[l]);
+    return r;
+}
 
 // Voigt (xx yy zz xy yz zx) <-> full 3x3 (row-major).
 inline void voigt_to_mat(const double* s, double* m) {
@@ -297,14 +315,88 @@ OCC_INLINE T hex_max_face_area2(const T e[8][3]) {
     return 16 * best;
 }
 
-inline bool bad_volume(double V) { return !(V > 0) || !std::isfinite(V); }
+// An upper bound on the largest eigenvalue of a symmetric positive semidefinite 3x3 matrix
+// (Voigt order): the smaller of Gershgorin's and the trace.
+template <class T>
+OCC_INLINE T gershgorin_max(const T a[6]) {
+    const T ax = vmax(a[3], -a[3]), ay = vmax(a[4], -a[4]), az = vmax(a[5], -a[5]);
+    const T g = vmax(vmax(a[0] + ax + az, a[1] + ax + ay), a[2] + ay + az);
+    const T tr = a[0] + a[1] + a[2];   // a positive semidefinite matrix: lambda_max <= trace too
+    return tr < g ? tr : g;
+}
+// G += w c c^T (Voigt).
+template <class T>
+OCC_INLINE void add_outer(const T* c, T* G) {
+    G[0] += c[0] * c[0], G[1] += c[1] * c[1], G[2] += c[2] * c[2];
+    G[3] += c[0] * c[1], G[4] += c[1] * c[2], G[5] += c[2] * c[0];
+}
+// A hexahedron's G = sum_I b_I b_I^T from its g_k: b_I = (1/8) sum_k Lambda_kI g_k with the
+// Lambda_k orthogonal, |Lambda_k|^2 = 8, so G = (1/8) sum_k g_k g_k^T. Out (divided by V^2):
+// tr G and the bound on lambda_max(G).
+template <class T>
+OCC_INLINE void hex_gram(const T g[8][3], T iV, T out[2]) {
+    T G[6];
+    for (T& c : G) c = T{} * 0;
+    for (int k = 0; k < 6; ++k) add_outer(g[kLin[k]], G);
+    const T f = (1.0 / 8.0) * iV * iV;
+    out[0] = f * (G[0] + G[1] + G[2]);
+    out[1] = f * gershgorin_max(G);
+}
 
-// Stable step from the characteristic length, the modulus and the damping ratio (B.22).
-inline double stable_step(double Lc, double M, double density, double r) {
-    if (!(M > 0) || !(density > 0)) return kInf;
-    const double dte = Lc / std::sqrt(M / density);
+// FB's gamma_alpha = Lambda_alpha - sum_k c_alpha,k Lambda_k (c_alpha,k = e_alpha . g_k / V): a bound
+// on the largest eigenvalue of their Gram matrix over |Lambda|^2 = 8 (Gershgorin or the trace,
+// the smaller), from the mode coefficients m = 1..7. 1 for a parallelepiped (c = 0).
+template <class T>
+OCC_INLINE T hourglass_gram_bound(const T c[4][6]) {
+    T gam[4][8];
+    for (int a = 0; a < 4; ++a) {
+        for (int m = 0; m < 8; ++m) gam[a][m] = T{} * 0 + (m == kHg[a] ? 1.0 : 0.0);
+        for (int k = 0; k < 6; ++k) gam[a][kLin[k]] -= c[a][k];
+    }
+    T Gg[4][4];
+    for (int a = 0; a < 4; ++a)
+        for (int b = a; b < 4; ++b) {
+            T sum = gam[a][1] * gam[b][1];
+            for (int m = 2; m < 8; ++m) sum += gam[a][m] * gam[b][m];
+            Gg[a][b] = Gg[b][a] = sum;
+        }
+    T best = T{} * 0, tr = T{} * 0;
+    for (int a = 0; a < 4; ++a) {
+        T row = Gg[a][a];
+        for (int b = 0; b < 4; ++b)
+            if (b != a) row += vmax(Gg[a][b], -Gg[a][b]);
+        best = vmax(best, row);
+        tr += Gg[a][a];
+    }
+    return tr < best ? tr : best;
+}
+
+// The squared highest-frequency bound omega^2 rho (header) of a tetrahedron (n = 4).
+inline double omega2_rho_tet(double trG, double gmax, double M, double mu) {
+    const double lam = std::max(M - 2 * mu, 0.0);
+    return 4 * (lam * trG + 2 * mu * gmax);
+}
+// ... of a hexahedron from hex_gram, plus the FB hourglass stiffness k sum_alpha gamma_alpha
+// gamma_alpha^T (k = kappa M B_iI B_iI / (8 V)) whose largest eigenvalue is k |gamma|^2_max, bounded
+// by `hg` = that of the gamma Gram matrix over 8 (1 for a parallelepiped). The two stiffnesses are
+// added: their maximum would be exact only where the hourglass modes are orthogonal to the
+// uniform strains (parallelepipeds), and a distorted lone element exceeds it (theory-fe.md 9).
+template <class T>
+OCC_INLINE T omega2_rho_hex(const T G[2], T M, T mu, double kappa, T hg) {
+    const T lam = vmax(M - 2 * mu, T{} * 0);
+    return 8 * (lam * G[0] + 2 * mu * G[1] + kappa * M * G[0] * hg);
+}
+// dt_e = 2 / omega, then B.22 with the ratio beta / dt_courant the material returned.
+inline double bounded_step(double w2rho, double density, double ratio, double dt_courant) {
+    if (!(w2rho > 0) || !(density > 0)) return kInf;
+    const double dte = 2 / std::sqrt(w2rho / density);
+    const double r = ratio > 0 && dt_courant > 0 ? ratio * dt_courant / dte : 0;
     return r > 0 ? dte * (std::sqrt(1 + r * r) - r) : dte;
 }
+
+inline bool bad_volume(double V) { return !(V > 0) || !std::isfinite(V); }
+
+// The element's Courant step L_c / c (what the B.20 damping is defined with).
 inline double undamped_step(double Lc, double M, double density) {
     if (!(M > 0) || !(density > 0)) return kInf;
     return Lc / std::sqrt(M / density);
@@ -325,7 +417,9 @@ enum Row : int {
     kRowG = 9,      // 18: g_k = dV/de_k, k in kLin order
     kRowC = 27,     // 24: c_alpha,k = e_alpha . g_k / V
     kRowQ = 51,     // 12: hourglass velocities q_alpha
-    kRowsReduced = 63
+    kRowGram = 63,  // 2: hex_gram (the step bound, header)
+    kRowHgGram = 65,   // bound of lambda_max of the gamma_alpha Gram matrix / 8 (omega2_rho_hex)
+    kRowsReduced = 66
 };
 
 // One layout for a formulation, computed the same way by init (to size) and the kernels.
@@ -336,7 +430,8 @@ struct Layout {
     int htens = 0;        // leading history tensors in the stress frame (rotated with the stress)
     int rec = 0;          // per-element record (kinematics kept between the two passes)
     // offsets into BlockState::scratch
-    std::size_t D = 0, U = 0, modulus = 0, ratio = 0, dte = 0, R = 0, record = 0, stress_copy = 0, hist_copy = 0;
+    std::size_t D = 0, U = 0, modulus = 0, shear = 0, ratio = 0, dte = 0, R = 0, record = 0, stress_copy = 0,
+                hist_copy = 0;
     std::size_t total = 0;
 };
 
@@ -344,11 +439,12 @@ enum class Kind { Reduced, Full, Tetra };
 
 // Per-element record sizes (doubles).
 //  reduced: the rows of forces_reduced (kRowsReduced, below)
-//  full: V, Lc, g (6 x 3), then per point: w, sd_old, J^-1 (9), mid-step w
+//  full: V, Lc, g (6 x 3) (at x(n+1), the centroid's), then per point: w, sd_old, J^-1 (9), mid-step w
 constexpr int kRecFullHead = 2 + 18;
 constexpr int kRecFullPoint = 12;
 //  tetra: V, Lc, sd_old, grad N (4 x 3), V mid-step
-constexpr int kRecTetra = 3 + 12 + 1;
+//  (then tr G / V^2, Gershgorin's lambda_max(G) / V^2)
+constexpr int kRecTetra = 3 + 12 + 1 + 2;
 
 Layout layout(const KernelContext& ctx, Kind kind) {
     Layout l;
@@ -367,6 +463,7 @@ Layout layout(const KernelContext& ctx, Kind kind) {
     l.D = take(6 * np);
     l.U = l.stretch ? take(6 * np) : 0;
     l.modulus = take(np);
+    l.shear = take(np);
     l.ratio = take(np);
     l.dte = take(np);
     l.R = l.stretch ? take(9 * np) : 0;
@@ -419,8 +516,22 @@ void init_common(const KernelContext& ctx, const double* x0, BlockState& st, Kin
     }
 }
 
-// Characteristic length of element e in the geometry x.
-double characteristic_length(Kind kind, const std::int32_t* conn, const double* x, double* volume) {
+// The time-step geometry of one element in the geometry x: tr G / V^2 and the bound on
+// lambda_max(G) / V^2 (header); returns the Courant length L_c.
+struct StepGeometry {
+    double volume = 0;
+    double gram[3] = {0, 0, 0};   // tr G / V^2, lambda_max(G) bound / V^2; hexahedra: the gamma Gram bound
+};
+// Tetrahedron: b_I = n_I / 6 with the face vectors n_I (|n_I| = 2 A_I), so G / V^2 = sum grad N grad N^T.
+void tet_gram(const double n[4][3], double V6, double* trG, double* gmax) {
+    double G[6] = {0, 0, 0, 0, 0, 0};
+    for (int I = 0; I < 4; ++I) add_outer(n[I], G);
+    const double f = 1 / (V6 * V6);
+    *trG = f * (G[0] + G[1] + G[2]);
+    *gmax = f * gershgorin_max(G);
+}
+
+double characteristic_length(Kind kind, const std::int32_t* conn, const double* x, StepGeometry* out) {
     if (kind == Kind::Tetra) {
         const double* p0 = x + 3 * static_cast<std::ptrdiff_t>(conn[0]);
         double a[3][3];
@@ -434,13 +545,21 @@ double characteristic_length(Kind kind, const std::int32_t* conn, const double* 
         for (int i = 0; i < 3; ++i) n[0][i] = -(n[1][i] + n[2][i] + n[3][i]);
         double best = 0;
         for (auto& ni : n) best = std::max(best, dot(ni, ni));   // |n_I| = 2 A_I (face opposite I)
-        *volume = V6 / 6;
+        out->volume = V6 / 6;
+        if (V6 > 0) tet_gram(n, V6, &out->gram[0], &out->gram[1]);
         return best > 0 ? V6 / std::sqrt(best) : 0;              // 3 V / A_max
     }
     double em[8][3], g[8][3];
     to_modes(x, conn, em);
     const double V = hex_gradients(em, g);
-    *volume = V;
+    out->volume = V;
+    if (V > 0) {
+        hex_gram(g, 1 / V, out->gram);
+        double c[4][6];
+        for (int a = 0; a < 4; ++a)
+            for (int k = 0; k < 6; ++k) c[a][k] = dot(em[kHg[a]], g[kLin[k]]) / V;
+        out->gram[2] = hourglass_gram_bound(c);
+    }
     const double a2 = hex_max_face_area2(em);
     return a2 > 0 ? V / std::sqrt(a2) : 0;
 }
@@ -456,12 +575,13 @@ void time_steps_common(const KernelContext& ctx, const double* x, BlockState& st
         const int end = std::min(begin + kBatch, ctx.block.count);
         const int ne = end - begin;
         const int np = ne * l.points;
-        double* Lc = sc + l.record;   // reuse the record area: one length per element
+        double* Lc = sc + l.record;   // reuse the record area: length and the 4 gram values per element
         for (int j = 0; j < ne; ++j) {
-            double V = 0;
-            Lc[j] = characteristic_length(kind, ctx.block.nodes.data() + static_cast<std::ptrdiff_t>(nn) * (begin + j),
-                                          x, &V);
-            for (int p = 0; p < l.points; ++p) sc[l.dte + j * l.points + p] = undamped_step(Lc[j], M0, rho);
+            StepGeometry sg;
+            Lc[5 * j] = characteristic_length(kind, ctx.block.nodes.data() + static_cast<std::ptrdiff_t>(nn) * (begin + j),
+                                              x, &sg);
+            for (int c = 0; c < 3; ++c) Lc[5 * j + 1 + c] = sg.gram[c];
+            for (int p = 0; p < l.points; ++p) sc[l.dte + j * l.points + p] = undamped_step(Lc[5 * j], M0, rho);
         }
         // The damping ratio from the material on copies of the state (D = 0, dt = 0: nothing
         // advances; U = 1 at the initial geometry).
@@ -488,12 +608,22 @@ void time_steps_common(const KernelContext& ctx, const double* x, BlockState& st
         b.stress = sc + l.stress_copy;
         b.history = l.hist ? sc + l.hist_copy : nullptr;
         b.modulus = sc + l.modulus;
+        b.shear_modulus = sc + l.shear;
         b.damping_ratio = sc + l.ratio;
         update_stress(ctx.material, ctx.functions, b);
+        const double kappa = kind == Kind::Reduced && ctx.hourglass ? ctx.property.hourglass : 0.0;
         for (int j = 0; j < ne; ++j) {
-            double r = 0;
-            for (int p = 0; p < l.points; ++p) r = std::max(r, sc[l.ratio + j * l.points + p]);
-            st.dt_crit[static_cast<std::size_t>(begin + j)] = stable_step(Lc[j], M0, rho, r);
+            double r = 0, M = 0, mu = kInf;
+            for (int p = 0; p < l.points; ++p) {
+                const int ip = j * l.points + p;
+                r = std::max(r, sc[l.ratio + ip]);
+                M = std::max(M, sc[l.modulus + ip]);
+                mu = std::min(mu, sc[l.shear + ip]);
+            }
+            const double* G = Lc + 5 * j + 1;
+            const double w2 =
+                kind == Kind::Tetra ? omega2_rho_tet(G[0], G[1], M, mu) : omega2_rho_hex(G, M, mu, kappa, G[2]);
+            st.dt_crit[static_cast<std::size_t>(begin + j)] = bounded_step(w2, rho, r, undamped_step(Lc[5 * j], M0, rho));
         }
     }
 }
@@ -598,6 +728,11 @@ OCC_INLINE BatchResult forces_reduced_lanes(const KernelContext& ctx, int begin,
         vd L[9];
         for (int i = 0; i < 3; ++i)
             for (int jj = 0; jj < 3; ++jj) L[3 * i + jj] = ev[1][i] * gm[1][jj];
+        {
+            vd G[2];
+            hex_gram(g, iV, G);
+            for (int c = 0; c < 2; ++c) row_store<vd>(OCC_ROW(kRowGram + c) + j0, G[c]);
+        }
         vd gg = dot(g[1], g[1]);
         for (int k = 0; k < 6; ++k) {
             const int m = kLin[k];
@@ -614,17 +749,19 @@ OCC_INLINE BatchResult forces_reduced_lanes(const KernelContext& ctx, int begin,
         for (int q = 0; q < kLanes; ++q)
             for (int k = 0; k < 6; ++k) Dall[6 * (j0 + q) + k] = D[k][q];
         // hourglass velocities
+        vd cc[4][6];
         for (int a = 0; a < 4; ++a) {
             const int ma = kHg[a];
             vd q3[3] = {ev[ma][0], ev[ma][1], ev[ma][2]};
             for (int k = 0; k < 6; ++k) {
                 const int mk = kLin[k];
-                const vd cak = dot(ex[ma], g[mk]) * iV;
+                const vd cak = cc[a][k] = dot(ex[ma], g[mk]) * iV;
                 row_store<vd>(OCC_ROW(kRowC + 6 * a + k) + j0, cak);
                 for (int i = 0; i < 3; ++i) q3[i] -= cak * ev[mk][i];
             }
             for (int i = 0; i < 3; ++i) row_store<vd>(OCC_ROW(kRowQ + 3 * a + i) + j0, 8 * q3[i]);
         }
+        row_store<vd>(OCC_ROW(kRowHgGram) + j0, hourglass_gram_bound(cc));
         // Hughes-Winget: Q = I + 2/(1+|w|^2) (W' + W'^2), w = dt/2 axial(skew L)
         const vd h4 = vd{} + 0.25 * dt;
         const vd w0 = h4 * (L[7] - L[5]), w1 = h4 * (L[2] - L[6]), w2 = h4 * (L[3] - L[1]);
@@ -709,6 +846,7 @@ OCC_INLINE BatchResult forces_reduced_lanes(const KernelContext& ctx, int begin,
     b.stress = stress;
     b.history = l.hist ? st.history.data() + static_cast<std::ptrdiff_t>(l.hist) * begin : nullptr;
     b.modulus = sc + l.modulus;
+    b.shear_modulus = sc + l.shear;
     b.damping_ratio = sc + l.ratio;
     update_stress(ctx.material, ctx.functions, b);
 
@@ -724,15 +862,17 @@ OCC_INLINE BatchResult forces_reduced_lanes(const KernelContext& ctx, int begin,
     // dQ_alpha = k q_alpha dt with k = kappa M B_iI B_iI / (8 V); f_I = sigma B_I + Q_alpha gamma_alphaI,
     // in the transformed space F_k = sigma g_k + Q_alpha (8 delta_k,alpha - 8 c_alpha,k).
     const double* __restrict modulus = sc + l.modulus;
+    const double* __restrict shear = sc + l.shear;
     const double* __restrict ratio = sc + l.ratio;
     double* __restrict force = st.force.data() + 24 * static_cast<std::ptrdiff_t>(begin);
     for (int j0 = 0; j0 < ne; j0 += kLanes) {
         const int live = std::min(kLanes, ne - j0);
         auto lane = [&](int q) { return j0 + (q < live ? q : 0); };
-        vd M{}, S[6]{}, Sn[6]{}, Dv[6]{}, H[12]{};
+        vd M{}, mu{}, S[6]{}, Sn[6]{}, Dv[6]{}, H[12]{};
         for (int q = 0; q < kLanes; ++q) {
             const int j = lane(q);
             M[q] = modulus[j];
+            mu[q] = shear[j];
             for (int k = 0; k < 6; ++k) {
                 S[k][q] = sig_all[6 * j + k];
                 Sn[k][q] = stress[6 * j + k];
@@ -773,8 +913,9 @@ OCC_INLINE BatchResult forces_reduced_lanes(const KernelContext& ctx, int begin,
         }
         vd y[3][8];
         from_modes_bits(F, y);
-        const vd Lc = row_load<vd>(OCC_ROW(kRowLc) + j0);
-        const vd dte_new = Lc / vsqrt<kLanes>(M * (1 / rho));
+        vd G[2];
+        for (int c = 0; c < 2; ++c) G[c] = row_load<vd>(OCC_ROW(kRowGram + c) + j0);
+        const vd w2 = omega2_rho_hex(G, M, mu, kappa, row_load<vd>(OCC_ROW(kRowHgGram) + j0));
         for (int q = 0; q < live; ++q) {
             const int j = j0 + q;
             double* es = es0 + static_cast<std::ptrdiff_t>(ess) * j;
@@ -785,9 +926,7 @@ OCC_INLINE BatchResult forces_reduced_lanes(const KernelContext& ctx, int begin,
                 for (int i = 0; i < 3; ++i) f[3 * I + i] = y[i][kBin[I]][q];
             st.internal_energy[static_cast<std::size_t>(begin + j)] += dE[q];
             st.hourglass_energy[static_cast<std::size_t>(begin + j)] += dt * ehg[q];
-            const double r = ratio[j];
-            const double d = M[q] > 0 && rho > 0 ? dte_new[q] : kInf;
-            st.dt_crit[static_cast<std::size_t>(begin + j)] = r > 0 ? d * (std::sqrt(1 + r * r) - r) : d;
+            st.dt_crit[static_cast<std::size_t>(begin + j)] = bounded_step(w2[q], rho, ratio[j], dte[j]);
         }
     }
     return {};
@@ -930,6 +1069,7 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
     b.stress = st.stress.data() + 6 * 8 * static_cast<std::ptrdiff_t>(begin);
     b.history = l.hist ? st.history.data() + static_cast<std::ptrdiff_t>(l.hist) * 8 * begin : nullptr;
     b.modulus = sc + l.modulus;
+    b.shear_modulus = sc + l.shear;
     b.damping_ratio = sc + l.ratio;
     update_stress(ctx.material, ctx.functions, b);
 
@@ -938,7 +1078,7 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
         const double* r = rec + static_cast<std::ptrdiff_t>(l.rec) * j;
         const double V = r[0];
         double F[8][3] = {};
-        double P = 0, work = 0, M = 0, ratio = 0;
+        double P = 0, work = 0, M = 0, mu = kInf, ratio = 0, dt_courant = kInf;
         for (int p = 0; p < 8; ++p) {
             double a, b2, c;
             gauss_point(p, &a, &b2, &c);
@@ -949,7 +1089,9 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
             const double* s = st.stress.data() + 6 * (8 * static_cast<std::ptrdiff_t>(el) + p);
             work += rp[11] * (rp[1] + contract(s, Dall + 6 * ip));
             M = std::max(M, sc[l.modulus + ip]);
+            mu = std::min(mu, sc[l.shear + ip]);   // with the largest M: bounds every point (header)
             ratio = std::max(ratio, sc[l.ratio + ip]);
+            dt_courant = std::min(dt_courant, sc[l.dte + ip]);
             double sig[6];
             if (l.stretch)
                 to_rotated(sc + l.R + 9 * ip, s, sig);
@@ -985,7 +1127,16 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
         from_modes(F, st.force.data() + 24 * static_cast<std::ptrdiff_t>(el));
         st.internal_energy[static_cast<std::size_t>(el)] += 0.5 * dt * work;
         st.element_state[static_cast<std::size_t>(ess) * static_cast<std::size_t>(el)] = M;
-        st.dt_crit[static_cast<std::size_t>(el)] = stable_step(r[1], M, rho, ratio);
+        // The bound of the one-point element with the centroid's G: exact for a lone
+        // parallelepiped, whose highest mode (uniform expansion) both integrations see alike;
+        // the eight-point shear stiffness of the bilinear modes stays below it (measured:
+        // docs/theory-fe.md section 9).
+        double G[2], g[8][3] = {};
+        for (int k = 0; k < 6; ++k)
+            for (int i = 0; i < 3; ++i) g[kLin[k]][i] = r[2 + 3 * k + i];
+        hex_gram(g, 1 / V, G);
+        st.dt_crit[static_cast<std::size_t>(el)] =
+            bounded_step(omega2_rho_hex(G, M, mu, 0.0, 0.0), rho, ratio, dt_courant);
     }
     return {};
 }
@@ -1030,6 +1181,7 @@ BatchResult forces_tet(const KernelContext& ctx, int begin, int end, const doubl
         // grad N_I = n_I / (6 V)
         for (int I = 0; I < 4; ++I)
             for (int i = 0; i < 3; ++i) r[3 + 3 * I + i] = n[I][i] / V6;
+        tet_gram(n, V6, &r[16], &r[17]);
         // the velocity gradient at the mid-step geometry (as the hexahedra)
         double dm[3][3], nm[4][3];
         for (int k = 0; k < 3; ++k)
@@ -1082,6 +1234,7 @@ BatchResult forces_tet(const KernelContext& ctx, int begin, int end, const doubl
     b.stress = st.stress.data() + 6 * static_cast<std::ptrdiff_t>(begin);
     b.history = l.hist ? st.history.data() + static_cast<std::ptrdiff_t>(l.hist) * begin : nullptr;
     b.modulus = sc + l.modulus;
+    b.shear_modulus = sc + l.shear;
     b.damping_ratio = sc + l.ratio;
     update_stress(ctx.material, ctx.functions, b);
 
@@ -1105,7 +1258,8 @@ BatchResult forces_tet(const KernelContext& ctx, int begin, int end, const doubl
             f[3 * I + 1] = V * (sig[3] * gI[0] + sig[1] * gI[1] + sig[4] * gI[2]);
             f[3 * I + 2] = V * (sig[5] * gI[0] + sig[4] * gI[1] + sig[2] * gI[2]);
         }
-        st.dt_crit[static_cast<std::size_t>(el)] = stable_step(r[1], M, rho, sc[l.ratio + j]);
+        st.dt_crit[static_cast<std::size_t>(el)] =
+            bounded_step(omega2_rho_tet(r[16], r[17], M, sc[l.shear + j]), rho, sc[l.ratio + j], sc[l.dte + j]);
     }
     return {};
 }
@@ -1158,9 +1312,9 @@ void time_steps_tetra4(const KernelContext& ctx, const double* x, BlockState& st
     time_steps_common(ctx, x, state, Kind::Tetra);
 }
 double volume_tetra4(const KernelContext& ctx, int element, const double* x) {
-    double V = 0;
-    characteristic_length(Kind::Tetra, ctx.block.nodes.data() + 4 * static_cast<std::ptrdiff_t>(element), x, &V);
-    return V;
+    StepGeometry sg;
+    characteristic_length(Kind::Tetra, ctx.block.nodes.data() + 4 * static_cast<std::ptrdiff_t>(element), x, &sg);
+    return sg.volume;
 }
 
 }  // namespace occ::solver::fe::kernels

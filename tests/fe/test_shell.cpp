@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "fe/power_iteration.hpp"
 #include "fe/shell_mesh.hpp"
 #include "solver/fe/shell.hpp"
 #include "support/verification.hpp"
@@ -424,7 +425,8 @@ TEST_P(Hourglass, ModeIsStiffAndBounded) {
     }
     if (kind == 0) w2 = 4 * r * M / (kRho * Ls * Ls);
     if (kind == 1) w2 = 16.0 / 3 * r * fe::kShellShearFactor * G * t * t / (kRho * Ls * Ls * Ls * Ls);
-    if (kind == 2) w2 = r * M * t * t * bb / (12 * kRho * std::max(t * t / 12, Ls * Ls / 8));
+    // the element's own rotational inertia factor, as lumped (shell.cpp quad_alpha)
+    if (kind == 2) w2 = r * M * t * t * bb / (12 * kRho * m.blocks[0].rot_alpha.at(0));
     const double period = 2 * M_PI / std::sqrt(w2);
     const double dt = std::min(0.05 * st.dt_stable, period / 2000);   // staggered-energy wobble omega dt / 2 < 2e-3
     const int steps = static_cast<int>(3.3 * period / dt);
@@ -684,21 +686,40 @@ TEST(ShellThicknessRule, GaussLegendreIsExact) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The stable step: L_s / c with L_s = A / longest side (quads) or 2 A / longest side
-// (triangles), c = sqrt(M / rho), M = E / (1 - nu^2) (LS-DYNA's default). Exact formula check.
-TEST(ShellTimeStep, CharacteristicLength) {
-    const double a = 0.02, b = 0.01;
-    const double c = std::sqrt(kE / (1 - kNu * kNu) / kRho);
-    for (Formulation f : {Formulation::Shell4, Formulation::Membrane4, Formulation::Shell3, Formulation::Membrane3}) {
-        fe::FeModel m = plate(f, 1, 1, a, b, isolin(kE, kNu, kRho), property(0.001));
-        fe::BlockState bs;
-        const fe::KernelContext ctx = fe::kernel_context(m, {}, 0);
-        fe::init_block_state(ctx, m.x0.data(), bs);
-        fe::initial_time_steps(ctx, m.x0.data(), bs);
-        const bool quad = fe::nodes_per_element(f) == 4;
-        const double Ls = quad ? a * b / a : 2 * (a * b / 2) / std::hypot(a, b);
-        EXPECT_NEAR(bs.dt_crit[0], Ls / c, 1e-12 * Ls / c) << fe::formulation_name(f);
+// 7. Stable step: an upper bound on the element's highest frequency (shell.cpp quad_bound,
+// tri_in_plane_bound; docs/theory-fe.md section 9) against the real highest frequency of lone
+// elements and small plates, thin and thick, regular and distorted (power_iteration.hpp). The
+// classical L_s / c, which this replaced, was exceeded 1.22 times by a lone quad at NU = 0.49.
+TEST(ShellTimeStep, BoundHoldsForTheHighestFrequency) {
+    double worst = 0, lone_slack = 0;
+    for (Formulation f : {Formulation::Shell4, Formulation::Shell3, Formulation::Membrane4, Formulation::Membrane3})
+        for (int n : {1, 3})
+            for (double t : {0.002, 0.02})
+                for (double nu : {0.0, 0.3, 0.45, 0.49})
+                    for (double distort : {0.0, 0.25}) {
+                        if (n == 1 && distort > 0) continue;
+                        fe::FeModel m = plate(f, n, n, 0.1, 0.08, isolin(kE, nu, kRho), property(t, 3, 0.1), distort);
+                        fe::FeState st;
+                        fe::init(m, {}, st);
+                        const double ratio = st.dt_stable * occ_test::highest_frequency(m, 1500) / 2;
+                        worst = std::max(worst, ratio);
+                        EXPECT_LE(ratio, 1 + 1e-6) << fe::formulation_name(f) << " " << n << "x" << n << " t " << t
+                                                   << " NU " << nu << " distortion " << distort;
+                    }
+    // Attained (each Cauchy-Schwarz step is an equality for the square's extreme mode): by the
+    // lone thin square BLT quad (its w - rotation shear mode) and the lone right triangles at
+    // NU = 0 (their uniform strain); 1e-3 is the power iteration's convergence on 4 nodes.
+    for (Formulation f : {Formulation::Shell4, Formulation::Shell3, Formulation::Membrane3}) {
+        fe::FeModel m = plate(f, 1, 1, 0.1, 0.1, isolin(kE, 0.0, kRho), property(0.002, 3, 0.1));
+        fe::FeState st;
+        fe::init(m, {}, st);
+        lone_slack = std::max(lone_slack, 1 - st.dt_stable * occ_test::highest_frequency(m, 1500) / 2);
     }
+    occ_test::record(occ_test::current_test(), "largest dt_stable omega_max / 2 (must be <= 1)", worst, 1 + 1e-6,
+                     "ratio");
+    occ_test::record(occ_test::current_test() + ".attained", "1 - dt_stable omega_max / 2 where the bound is exact",
+                     lone_slack, 1e-3, "relative");
+    EXPECT_LE(lone_slack, 1e-3);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -23,6 +23,7 @@
 #include "solver/fe/elements.hpp"
 #include "solver/fe/fe.hpp"
 #include "solver/fe/material.hpp"
+#include "fe/power_iteration.hpp"
 #include "solver/fe/mesh_tools.hpp"
 #include "support/verification.hpp"
 
@@ -977,4 +978,100 @@ TEST(Solid8, ReportedStableStepIsStable) {
                          "ratio");
         EXPECT_LT(emax / e0, 2.0) << name_of(f);
     }
+}
+
+// ------------------------------------------------------------------------------------------
+// The element step bound (solid8.cpp header, docs/theory-fe.md section 9) against the mesh's
+// real highest frequency (power_iteration.hpp: from below, so "the estimated step is no longer
+// than 2 / omega_max" cannot pass by a slow convergence). The lone element
+// is the case the old L_c / c estimate failed worst (its uniform expansion: 1 + 2 lambda / M
+// times too stiff for it), and it attains the bound for the one-point and the eight-point
+// hexahedron, so the test also shows the bound is not loose there.
+namespace {
+
+struct BoundCase {
+    const char* name;
+    int n;          // elements per side
+    double amp;     // nodal distortion (fraction of the element size)
+};
+
+}  // namespace
+
+TEST(Solid8, StepBoundHoldsForTheMeshsHighestFrequency) {
+    const BoundCase cases[] = {{"lone cube", 1, 0.0}, {"lone distorted", 1, 0.3}, {"3x3x3 block", 3, 0.0},
+                               {"distorted 3x3x3", 3, 0.2}};
+    struct Mat {
+        const char* name;
+        fe::Material m;
+    };
+    const Mat mats[] = {{"NU 0.30", isolin(1e7, 0.30, 1000)},
+                        {"NU 0.45", isolin(1e7, 0.45, 1000)},
+                        {"NU 0.49", isolin(1e7, 0.49, 1000)},
+                        {"MOONEY_RIVLIN NU 0.49", mooney_rivlin(3e5, 1.5e5, 0.49, 1068)}};
+    double worst = 0, lone_min = 1;
+    for (fe::Formulation f : {fe::Formulation::Solid8Reduced, fe::Formulation::Solid8Full, fe::Formulation::Tetra4})
+        for (const BoundCase& c : cases)
+            for (const Mat& mat : mats) {
+                Rng rng;
+                fe::BoxMesh m = fe::box_mesh(c.n, c.n, c.n, {1.0, 1.0, 1.0});
+                for (double& x : m.x) x += c.amp * rng() / c.n;
+                for (double hg : {0.1, 0.5}) {
+                    fe::Property p = solid_property(f == fe::Formulation::Solid8Full, hg);
+                    if (f != fe::Formulation::Solid8Reduced && hg != 0.1) continue;
+                    const fe::FeModel model = fe::single_block_model(m.x, connectivity(m, f), f, mat.m, p);
+                    fe::FeState st;
+                    fe::init(model, kNoFunctions, st);
+                    const double w = occ_test::highest_frequency(model, 1500);
+                    const double ratio = st.dt_stable * w / 2;   // <= 1: the step is stable
+                    worst = std::max(worst, ratio);
+                    if (c.n == 1 && c.amp == 0 && f != fe::Formulation::Tetra4 && hg == 0.1)
+                        lone_min = std::min(lone_min, ratio);
+                    EXPECT_LE(ratio, 1 + 1e-6) << name_of(f) << " " << c.name << " " << mat.name << " HOURGLASS_PAR "
+                                               << hg;
+                }
+            }
+    occ_test::record(occ_test::current_test(), "largest dt_stable omega_max / 2 (must be <= 1)", worst, 1 + 1e-6,
+                     "ratio");
+    // the lone hexahedra attain it (up to the hourglass term the one-point element adds)
+    // (tolerance: the hourglass term, kappa tr G / (lambda tr G + 2 mu g) <= 0.2 at HOURGLASS_PAR 0.1,
+    // costs at most 1 - 1 / sqrt(1.2) = 0.087 of the step; 0.1 allowed)
+    occ_test::record(occ_test::current_test() + ".lone_cube", "1 - dt_stable omega_max / 2, lone cubes (slack)",
+                     1 - lone_min, 0.1, "relative");
+    EXPECT_LE(1 - lone_min, 0.1);
+}
+
+// The defect this bound fixed: a free 16 x 4 x 4 block with random nodal velocities blew up at
+// 0.9 x the old estimate at NU = 0.45. Now every formulation stays bounded at the default
+// REDUCTION_FACTOR 0.9 up to NU = 0.49 and for Mooney-Rivlin rubber (energy bound as in
+// ReportedStableStepIsStable: an unstable mode grows by orders of magnitude within 5000 steps).
+TEST(Solid8, FreeBlockWithRandomVelocitiesIsStableAtReductionFactor09) {
+    struct Mat {
+        const char* name;
+        fe::Material m;
+    };
+    const Mat mats[] = {{"NU 0.30", isolin(1e7, 0.30, 1000)},
+                        {"NU 0.45", isolin(1e7, 0.45, 1000)},
+                        {"NU 0.49", isolin(1e7, 0.49, 1000)},
+                        {"MOONEY_RIVLIN NU 0.49", mooney_rivlin(3e5, 1.5e5, 0.49, 1068)}};
+    double worst = 0;
+    for (fe::Formulation f : {fe::Formulation::Solid8Reduced, fe::Formulation::Solid8Full, fe::Formulation::Tetra4})
+        for (const Mat& mat : mats) {
+            fe::BoxMesh m = fe::box_mesh(16, 4, 4, {4.0, 1.0, 1.0});
+            FeRun run(fe::single_block_model(m.x, connectivity(m, f), f, mat.m,
+                                             solid_property(f == fe::Formulation::Solid8Full)));
+            Rng rng;
+            for (double& vv : run.st.v) vv = 1e-4 * rng();
+            double e0 = 0, emax = 0;
+            for (int s = 0; s < 5000 && !run.st.failed; ++s) {
+                run.step(0.9 * run.st.dt_stable);
+                const fe::FeEnergies en = fe::energies(run.model, run.st);
+                const double e = en.kinetic + en.internal + en.hourglass;
+                if (s == 10) e0 = e;
+                if (s > 10) emax = std::max(emax, e);
+            }
+            ASSERT_FALSE(run.st.failed) << name_of(f) << " " << mat.name << ": " << run.st.failure;
+            worst = std::max(worst, emax / e0);
+            EXPECT_LT(emax / e0, 2.0) << name_of(f) << " " << mat.name;
+        }
+    occ_test::record(occ_test::current_test(), "largest energy growth at 0.9 dt_stable", worst, 2.0, "ratio");
 }
