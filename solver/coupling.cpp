@@ -88,8 +88,13 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
     for (std::size_t m = 0; m < F.models.size(); ++m) fe.mass_damping[m] = F.models[m].settle_damping;
     for (std::size_t i = 0; i < F.node_ids.size(); ++i)
         if (F.models[static_cast<std::size_t>(F.node_model[i])].settle_time <= 0) fe.prescribed[i] = 1;
-    std::fill(fe.v.begin(), fe.v.end(), 0.0);   // supports held: the bodies have not started
-    std::fill(fe.omega.begin(), fe.omega.end(), 0.0);
+    auto at_rest = [&fe] {
+        std::fill(fe.v.begin(), fe.v.end(), 0.0);
+        std::fill(fe.omega.begin(), fe.omega.end(), 0.0);
+        for (auto* r : {&fe.rigid_v, &fe.rigid_l, &fe.rigid_omega})
+            for (Vec3& x : *r) x.setZero();
+    };
+    at_rest();   // supports held: the bodies have not started
     const double t0 = fe.time;
     const auto cycles = static_cast<long>(std::ceil(longest / c.fe_step));
     for (long j = 0; j < cycles && !fe.failed; ++j) {
@@ -108,8 +113,7 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
     fe.time = t0;
     fe.prescribed = prescribed;
     fe.mass_damping.clear();
-    std::fill(fe.v.begin(), fe.v.end(), 0.0);
-    std::fill(fe.omega.begin(), fe.omega.end(), 0.0);
+    at_rest();
     fe.work_external = fe.work_prescribed = 0;
     // The settled internal energy stays: it is stored in the model at TIME_START (the
     // recorder's balance starts from the state it finds).

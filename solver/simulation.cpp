@@ -23,6 +23,9 @@ std::string fe_failure(const Model& model, const fe::FeState& fe) {
         const parser::SourceLoc row{b.loc.file, b.rows[static_cast<std::size_t>(fe.failed_element)]};
         what += "element " + std::to_string(b.ids[static_cast<std::size_t>(fe.failed_element)]) + " of PART \"" + p.name +
                 "\" (" + fe::formulation_name(b.formulation) + ", " + model.where(row) + ") ";
+    } else if (fe.failed_rigid >= 0) {
+        const fe::RigidElement& r = model.fe.rigid_elements[static_cast<std::size_t>(fe.failed_rigid)];
+        what += "RIGID_ELEMENT \"" + r.name + "\" (" + model.where(r.loc) + ") ";
     } else if (fe.failed_node >= 0) {
         what += "node " + std::to_string(model.fe.node_ids[static_cast<std::size_t>(fe.failed_node)]) + " ";
     }

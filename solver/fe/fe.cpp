@@ -101,7 +101,14 @@ void init(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
     st.work_external = st.work_prescribed = 0;
     st.failed = false;
     st.failure.clear();
-    st.failed_block = st.failed_element = st.failed_node = -1;
+    st.failed_block = st.failed_element = st.failed_node = st.failed_rigid = -1;
+    const std::size_t nr = fe.rigid_elements.size();
+    st.rigid_c.assign(nr, Vec3::Zero());
+    st.rigid_v.assign(nr, Vec3::Zero());
+    st.rigid_l.assign(nr, Vec3::Zero());
+    st.rigid_omega.assign(nr, Vec3::Zero());
+    st.rigid_q.assign(nr, Eigen::Quaterniond::Identity());
+    for (std::size_t r = 0; r < nr; ++r) st.rigid_c[r] = fe.rigid_elements[r].com0;
 
     st.blocks.assign(fe.blocks.size(), BlockState{});
     st.batch_block.clear();
@@ -249,6 +256,148 @@ void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, 
     }
 }
 
+namespace {
+
+bool in_rigid(const FeModel& fe, std::size_t node) { return !fe.node_rigid.empty() && fe.node_rigid[node] >= 0; }
+
+// p rotated by the rotation vector th (Rodrigues; series near zero, where the closed form
+// loses digits).
+Vec3 rotate(const Vec3& th, const Vec3& p) {
+    const double a2 = th.squaredNorm();
+    double s, c;   // sin(a) / a, (1 - cos(a)) / a^2
+    if (a2 < 1e-8) {
+        s = 1 - a2 / 6;
+        c = 0.5 - a2 / 24;
+    } else {
+        const double a = std::sqrt(a2);
+        s = std::sin(a) / a;
+        c = (1 - std::cos(a)) / a2;
+    }
+    const Vec3 t = th.cross(p);
+    return p + s * t + c * th.cross(t);
+}
+
+Eigen::Quaterniond quaternion(const Vec3& th) {
+    const double a2 = th.squaredNorm();
+    if (a2 < 1e-8) {
+        const double h = 0.5 - a2 / 48;   // sin(a/2) / a
+        return Eigen::Quaterniond(1 - a2 / 8, h * th.x(), h * th.y(), h * th.z());
+    }
+    const double a = std::sqrt(a2), h = std::sin(a / 2) / a;
+    return Eigen::Quaterniond(std::cos(a / 2), h * th.x(), h * th.y(), h * th.z());
+}
+
+// The free rigid elements' central-difference step, after the nodes' x update (their nodes'
+// positions are then overwritten here). With F, M the resultant of f_ext - f_int (and the
+// shell moments) over the nodes, M about the centre c(n):
+//   V(n+1/2) = V(n-1/2) + dt F / m,  c(n+1) = c(n) + dt V(n+1/2)           (B.8 on the centre)
+//   L(n+1/2) = L(n-1/2) + dt M                                            (spatial angular momentum)
+// then the rotation R(n) -> R(n+1) = R(n) exp(th) of a torque-free body holding L(n+1/2),
+// by the midpoint rule of Simo & Wong (1991) in the body frame (J the inertia about the centre):
+//   P = R(n)^T L,  th = dt J^-1 (P + exp(-th) P) / 2                       (solved by iteration)
+// It keeps L exactly and 1/2 P . J^-1 P exactly (exp(-th) P - P is orthogonal to th), so the
+// kinetic energy changes only by the kick, dt M . J^-1 (L(n-1/2) + L(n+1/2)) / 2, as a node's
+// changes by dt f . (v(n-1/2) + v(n+1/2)) / 2. The nodes go to c + R offset (the distances
+// cannot drift) with the chord velocities (x(n+1) - x(n)) / dt: the kernels' mid-step
+// geometry x - dt v / 2 then sees an exactly rigid motion (Hughes-Winget, D = 0), whose spin
+// the shell nodes' omega take.
+void rigid_step(const FeModel& fe, FeState& st, double dt, double& w_ext) {
+    const bool rotations = !st.omega.empty();
+    for (std::size_t r = 0; r < fe.rigid_elements.size(); ++r) {
+        const RigidElement& re = fe.rigid_elements[r];
+        if (!re.free || st.prescribed[static_cast<std::size_t>(re.nodes.front())]) continue;   // held
+        const Mat3 R0 = st.rigid_q[r].toRotationMatrix();
+        Vec3 F = Vec3::Zero(), M = Vec3::Zero(), Fe = Vec3::Zero(), Me = Vec3::Zero();
+        for (std::size_t j = 0; j < re.nodes.size(); ++j) {
+            const auto n = static_cast<std::size_t>(re.nodes[j]);
+            const Vec3 arm = R0 * Vec3(re.offset[3 * j], re.offset[3 * j + 1], re.offset[3 * j + 2]);
+            const Vec3 fe_(st.f_ext[3 * n], st.f_ext[3 * n + 1], st.f_ext[3 * n + 2]);
+            const Vec3 f = fe_ - Vec3(st.f_int[3 * n], st.f_int[3 * n + 1], st.f_int[3 * n + 2]);
+            F += f;
+            Fe += fe_;
+            M += arm.cross(f);
+            Me += arm.cross(fe_);
+            if (!rotations) continue;
+            const Vec3 me(st.moment_ext[3 * n], st.moment_ext[3 * n + 1], st.moment_ext[3 * n + 2]);
+            M += me - Vec3(st.moment_int[3 * n], st.moment_int[3 * n + 1], st.moment_int[3 * n + 2]);
+            Me += me;
+        }
+        Vec3& V = st.rigid_v[r];
+        Vec3& L = st.rigid_l[r];
+        if (!st.mass_damping.empty()) {
+            // B.7 with M alpha v, as the nodes (the settling phase: no work bookkeeping).
+            const double a = st.mass_damping[static_cast<std::size_t>(re.fe_model)] * dt / 2;
+            V = ((1 - a) * V + dt / re.mass * F) / (1 + a);
+            L = ((1 - a) * L + dt * M) / (1 + a);
+        } else {
+            V += dt / re.mass * F;
+            L += dt * M;
+        }
+        st.rigid_c[r] += dt * V;
+        const Vec3 P = R0.transpose() * L;
+        Vec3 th = dt * (re.inertia_inv * P);
+        bool converged = false;
+        for (int it = 0; it < 50 && !converged; ++it) {
+            const Vec3 next = 0.5 * dt * (re.inertia_inv * (P + rotate(-th, P)));
+            const double d = (next - th).norm();
+            th = next;
+            converged = d <= 1e-14 * th.norm();
+        }
+        if (!converged || !(th.norm() < 1)) {
+            st.failed = true;
+            st.failed_rigid = static_cast<int>(r);
+            st.failure = "turns " + std::to_string(th.norm()) +
+                         " rad in one FE step: too fast for the step (its rotation update did not converge)";
+            return;
+        }
+        st.rigid_q[r] = (st.rigid_q[r] * quaternion(th)).normalized();
+        // The spin of the chord velocities about the mid-step geometry: the Cayley rate
+        // 2 tan(|th| / 2) / dt of the step's rotation (the shell kernels compare their nodes'
+        // omega with it; th / dt would bend them by (|th|^2 / 12) per step).
+        const double a2 = th.squaredNorm(), a = std::sqrt(a2);
+        const Vec3 w = (a2 < 1e-8 ? 1 + a2 / 12 : 2 * std::tan(a / 2) / a) / dt * (R0 * th);
+        st.rigid_omega[r] = w;
+        if (st.mass_damping.empty()) w_ext += dt * (V.dot(Fe) + w.dot(Me));
+        const Mat3 R1 = st.rigid_q[r].toRotationMatrix();
+        const Vec3& c1 = st.rigid_c[r];
+        for (std::size_t j = 0; j < re.nodes.size(); ++j) {
+            const auto n = static_cast<std::size_t>(re.nodes[j]);
+            const Vec3 off(re.offset[3 * j], re.offset[3 * j + 1], re.offset[3 * j + 2]);
+            const Vec3 x = c1 + R1 * off, v = V + (R1 - R0) * off / dt;
+            for (int k = 0; k < 3; ++k) {
+                st.x[3 * n + k] = x[k];
+                st.v[3 * n + k] = v[k];
+                if (rotations) st.omega[3 * n + k] = w[k];
+            }
+        }
+    }
+}
+
+}  // namespace
+
+void set_rigid_velocity(const FeModel& fe, FeState& st, int r, const Vec3& v, const Vec3& omega) {
+    const auto i = static_cast<std::size_t>(r);
+    const RigidElement& re = fe.rigid_elements[i];
+    const Mat3 R = st.rigid_q[i].toRotationMatrix();
+    st.rigid_v[i] = v;
+    st.rigid_l[i] = R * (re.inertia * (R.transpose() * omega));
+    st.rigid_omega[i] = omega;
+    for (std::size_t j = 0; j < re.nodes.size(); ++j) {
+        const auto n = static_cast<std::size_t>(re.nodes[j]);
+        const Vec3 vn = v + omega.cross(R * Vec3(re.offset[3 * j], re.offset[3 * j + 1], re.offset[3 * j + 2]));
+        for (int k = 0; k < 3; ++k) {
+            st.v[3 * n + k] = vn[k];
+            if (!st.omega.empty()) st.omega[3 * n + k] = omega[k];
+        }
+    }
+}
+
+Vec3 rigid_angular_velocity(const FeModel& fe, const FeState& st, int r) {
+    const auto i = static_cast<std::size_t>(r);
+    const Mat3 R = st.rigid_q[i].toRotationMatrix();
+    return R * (fe.rigid_elements[i].inertia_inv * (R.transpose() * st.rigid_l[i]));
+}
+
 void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& st, double dt) {
     if (st.failed) return;
     const std::size_t n = fe.node_ids.size();
@@ -264,6 +413,7 @@ void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
             for (int k = 0; k < 3; ++k) w_pre += dt * v[k] * (0.5 * fi[k] - fe_[k]);
             continue;
         }
+        if (in_rigid(fe, i)) continue;   // rigid_step moves it
         const double m = fe.mass[i];
         if (!(m > 0)) continue;   // massless (NULL) nodes must be supported: check rejects them
         const double inv = dt / m;
@@ -289,6 +439,7 @@ void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
                 for (int k = 0; k < 3; ++k) w_pre += dt * w[k] * (0.5 * mi[k] - me[k]);
                 continue;
             }
+            if (in_rigid(fe, i)) continue;
             const double I = fe.rot_inertia[i];
             if (!(I > 0)) continue;
             for (int k = 0; k < 3; ++k) {
@@ -298,6 +449,10 @@ void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
         }
     }
     for (std::size_t i = 0; i < 3 * n; ++i) st.x[i] += dt * st.v[i];
+    if (!fe.rigid_elements.empty()) {
+        rigid_step(fe, st, dt, w_ext);
+        if (st.failed) return;
+    }
     st.work_external += w_ext;
     st.time += dt;
     update_forces(fe, functions, st, dt);
@@ -319,13 +474,20 @@ void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
 FeEnergies energies(const FeModel& fe, const FeState& st) {
     FeEnergies e;
     for (std::size_t i = 0; i < fe.node_ids.size(); ++i) {
-        if (st.prescribed[i]) continue;
+        if (st.prescribed[i] || in_rigid(fe, i)) continue;   // a rigid element's mass is its own (below)
         const double* v = st.v.data() + 3 * i;
         e.kinetic += 0.5 * fe.mass[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
         if (!st.omega.empty()) {
             const double* w = st.omega.data() + 3 * i;
             e.kinetic += 0.5 * fe.rot_inertia[i] * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
         }
+    }
+    for (std::size_t r = 0; r < fe.rigid_elements.size(); ++r) {
+        const RigidElement& re = fe.rigid_elements[r];
+        if (!re.free || st.prescribed[static_cast<std::size_t>(re.nodes.front())]) continue;
+        // The kick's midpoint energy (rigid_step): with R(n+1), which the drift left it at.
+        e.kinetic += 0.5 * re.mass * st.rigid_v[r].squaredNorm() +
+                     0.5 * st.rigid_l[r].dot(rigid_angular_velocity(fe, st, static_cast<int>(r)));
     }
     for (const BlockState& b : st.blocks) {
         for (double w : b.internal_energy) e.internal += w;

@@ -4,6 +4,7 @@
 //   v(n+1/2) = v(n-1/2) + dt (f_ext - f_int(n)) / m       free nodes
 //   v(n+1/2) = given                                      prescribed nodes (supports)
 //   x(n+1)   = x(n) + dt v(n+1/2)
+//   free rigid elements: the same on their centre and angular momentum (rigid_step in fe.cpp)
 //   stress(n+1), f_int(n+1) from the element kernels at x(n+1) with D of v(n+1/2).
 //
 //   fe::FeState st;  fe::init(model.fe, model.functions, st);
@@ -24,10 +25,11 @@
 namespace occ::solver::fe {
 
 struct FeEnergies {
-    double kinetic = 0;            // 1/2 sum m v^2 of the free nodes (mid-step velocities)
+    double kinetic = 0;            // 1/2 sum m v^2 of the free nodes (mid-step velocities), + free rigid elements
+                                   // 1/2 m V^2 + 1/2 L . omega
     double internal = 0;           // stress work, hourglass excluded
     double hourglass = 0;
-    double work_external = 0;      // of f_ext on the free nodes
+    double work_external = 0;      // of f_ext on the free nodes and the free rigid elements
     double work_prescribed = 0;    // done through the prescribed nodes (their reaction times v)
     double balance_error() const { return kinetic + internal + hourglass - work_external - work_prescribed; }
 };
@@ -48,6 +50,14 @@ struct FeState {
     std::vector<double> omega;             // 3 per node: angular velocities (t_n - dt/2), global frame (rad/s)
     std::vector<double> moment_ext;        // 3 per node: external moments for the next step (caller)
     std::vector<double> moment_int;        // 3 per node: assembled internal moments at x
+    // Free rigid elements (per FeModel::rigid_elements; entries of those on a body unused):
+    // centre of mass and orientation at t_n (its nodes are at c + R(q) offset), the centre's
+    // velocity and the angular momentum about it at t_n - dt/2, and the spin of the last step
+    // (the Cayley rate of its rotation, t_n - dt/2), which the nodes' velocities and the shell
+    // nodes' omega follow. All in the reference space. A caller holds a rigid element by
+    // prescribing its nodes (the pre-stressed start freezes models that way).
+    std::vector<Vec3> rigid_c, rigid_v, rigid_l, rigid_omega;
+    std::vector<Eigen::Quaterniond> rigid_q;
     std::vector<BlockState> blocks;        // per FeModel::blocks
     double work_external = 0, work_prescribed = 0;   // integrated by step()
     // Mass-proportional damping alpha of thesis eq. B.7 (1/s), per FE model; empty: none
@@ -60,7 +70,7 @@ struct FeState {
     // says which element of which part, at what time, defined where.
     bool failed = false;
     std::string failure;                   // what happened ("inverted", "non-finite force at node 12")
-    int failed_block = -1, failed_element = -1, failed_node = -1;
+    int failed_block = -1, failed_element = -1, failed_node = -1, failed_rigid = -1;
     // Assembly map (built by init): node n's force is the sum, in this fixed order, of the
     // element slots slot[first[n] .. first[n+1]) (block index, offset into its force).
     std::vector<std::int32_t> assembly_first;
@@ -84,6 +94,13 @@ void init(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
 // One central-difference step of length dt (see the header comment). No allocation.
 // Sets state.failed (and leaves the state at the failing step) instead of throwing.
 void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& state, double dt);
+
+// Gives free rigid element r the velocity v of its centre and the angular velocity omega
+// (reference space), and its nodes the velocities of that rigid motion (initial conditions).
+void set_rigid_velocity(const FeModel& fe, FeState& state, int r, const Vec3& v, const Vec3& omega);
+
+// Angular velocity of free rigid element r: R J^-1 R^T L with R at t_n (L at t_n - dt/2).
+Vec3 rigid_angular_velocity(const FeModel& fe, const FeState& state, int r);
 
 // Recomputes the element forces and stable steps at the current x without moving
 // (after the caller moved prescribed nodes by hand, e.g. a pre-stressed start).

@@ -42,7 +42,7 @@ struct Part {
     int id = 0;                  // PART ID (element tables refer to it)
     int fe_model = 0;            // index into FeModel::models
     int material = -1, property = -1;
-    bool rigid = false;          // ISOLIN RIGID=ON: moves with its support body (RIGID_ELEMENT too)
+    bool rigid = false;          // ISOLIN RIGID=ON or NULL: no stress; moves with its support body or RIGID_ELEMENT
     parser::SourceLoc loc;
 };
 
@@ -65,6 +65,27 @@ struct Support {
     std::vector<std::int32_t> nodes;
     std::vector<Vec3> local;           // node positions in the body frame at t = 0
     parser::SourceLoc loc;
+};
+
+// RIGID_ELEMENT: nodes moving as one rigid body (RIGID_ELEMENTs sharing nodes merged into
+// one). Free (no node supported): a 6-dof body integrated by fe::step (fe.cpp,
+// rigid_step). A node supported on a body makes the whole group move with that body: its
+// nodes are then a Support (their mass is the body's) and `body` names it; nothing of it
+// is left for the time loop.
+struct RigidElement {
+    std::string name;                  // path of the (first) RIGID_ELEMENT
+    std::vector<std::string> merged;   // paths of the RIGID_ELEMENTs merged into it
+    parser::SourceLoc loc;
+    int fe_model = 0;
+    bool free = true;
+    int body = -1;                     // not free: the supporting body (-1 the reference space)
+    std::vector<std::int32_t> nodes;
+    // Free only (about the centre of mass, reference-space axes at t = 0 = the body axes):
+    double mass = 0;                   // sum of the nodal masses (mass scaling included)
+    Vec3 com0 = Vec3::Zero();
+    Mat3 inertia = Mat3::Zero();       // point masses + shell nodes' rotational inertia
+    Mat3 inertia_inv = Mat3::Zero();
+    std::vector<double> offset;        // 3 per node: X0 - com0
 };
 
 struct FeModelInfo {                   // one FE_MODEL of the deck
@@ -98,6 +119,8 @@ struct FeModel {
     std::vector<ElementBlock> blocks;
     std::vector<Support> supports;
     std::vector<std::int8_t> node_supported; // 1 when a support (or a rigid part) drives the node
+    std::vector<RigidElement> rigid_elements;
+    std::vector<std::int32_t> node_rigid;    // per node: its free rigid element, -1 none; empty when none
 
     bool empty() const { return node_ids.empty(); }
     int node_count() const { return static_cast<int>(node_ids.size()); }

@@ -22,7 +22,8 @@ const std::vector<std::string> kFeKeywords = {
     "FE_MODEL",        "CONTROL_FE_MODEL", "CONTROL_FE_TIME_STEP", "PART",           "PROPERTY.MEM3",
     "PROPERTY.MEM4",   "PROPERTY.SHELL3",  "PROPERTY.SHELL4",      "PROPERTY.SOLID8", "PROPERTY.TRUSS",
     "MATERIAL.NULL",   "MATERIAL.ISOLIN",  "MATERIAL.ISOTEN",      "MATERIAL.MOONEY_RIVLIN",
-    "MATERIAL.FOAM",   "MATERIAL.ISOPLA",  "GROUP_FE",             "SUPPORT",        "INITIAL.FE_MODEL", "OUTPUT_FE"};
+    "MATERIAL.FOAM",   "MATERIAL.ISOPLA",  "GROUP_FE",             "SUPPORT",        "INITIAL.FE_MODEL", "OUTPUT_FE",
+    "RIGID_ELEMENT"};
 
 std::string fmt(double v) {
     char buf[32];
@@ -103,6 +104,7 @@ public:
             for (const Record* f : ix_.children(*s, "FE_MODEL"))
                 for (const Record* r : ix_.children(*f, "SUPPORT")) support(*r, f);
         }
+        rigid_elements();
         check_unsupported();
         move_mass_to_bodies();
         for (const Record* r : ix_.children(root, "OUTPUT_FE")) {
@@ -401,6 +403,7 @@ private:
         nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
         if (nodes.empty()) ix_.fail(g, "", "the group has no nodes");
         group_nodes_[&g] = std::move(nodes);
+        group_model_[&g] = mi;
     }
 
     int part_index(const Record& p) const {
@@ -516,7 +519,163 @@ private:
         fe_.supports.push_back(std::move(s));
     }
 
-    // Rigid parts and massless (NULL) nodes cannot move on their own.
+    // RIGID_ELEMENT: the nodes of its groups move as one rigid body; RIGID_ELEMENTs sharing
+    // nodes are one body (MADYMO merges them). With a supported node the whole group joins
+    // that body (a Support, as a rigid part); else it is a free body of its nodes' masses.
+    void rigid_elements() {
+        struct Raw {
+            const Record* r;
+            int mi;
+            std::vector<int> nodes;
+        };
+        std::vector<Raw> raws;
+        for (const Record* s : ix_.children(ix_.deck().root, "SYSTEM.MODEL"))
+            for (const Record* f : ix_.children(*s, "FE_MODEL"))
+                for (const Record* r : ix_.children(*f, "RIGID_ELEMENT")) {
+                    Raw raw{r, fe_model_index_.at(f), {}};
+                    for (const Record* g : ix_.refs(*r, "GROUP_LIST")) {
+                        auto it = group_nodes_.find(g);
+                        if (it == group_nodes_.end() || group_model_.at(g) != raw.mi)
+                            ix_.fail(*r, "GROUP_LIST", "\"" + g->name() + "\" is not a GROUP_FE of FE_MODEL \"" +
+                                                           leaf(fe_.models[static_cast<size_t>(raw.mi)].name) + "\"");
+                        raw.nodes.insert(raw.nodes.end(), it->second.begin(), it->second.end());
+                    }
+                    std::sort(raw.nodes.begin(), raw.nodes.end());
+                    raw.nodes.erase(std::unique(raw.nodes.begin(), raw.nodes.end()), raw.nodes.end());
+                    if (raw.nodes.empty()) ix_.fail(*r, "GROUP_LIST", "lists no group (GROUP_LIST_EXCL took them all out)");
+                    raws.push_back(std::move(raw));
+                }
+        if (raws.empty()) return;
+        // Union-find over the records by shared nodes; the smallest record index is the root.
+        std::vector<size_t> up(raws.size());
+        for (size_t i = 0; i < up.size(); ++i) up[i] = i;
+        auto root = [&](size_t i) {
+            while (up[i] != i) i = up[i] = up[up[i]];
+            return i;
+        };
+        std::unordered_map<int, size_t> owner;
+        for (size_t i = 0; i < raws.size(); ++i)
+            for (int n : raws[i].nodes) {
+                auto [it, fresh] = owner.emplace(n, i);
+                if (fresh) continue;
+                const size_t a = root(it->second), b = root(i);
+                if (a != b) up[std::max(a, b)] = std::min(a, b);
+            }
+        std::map<size_t, size_t> element_of;   // root record -> rigid element
+        std::vector<const Record*> first;      // per rigid element: its first record (messages)
+        for (size_t i = 0; i < raws.size(); ++i) {
+            const size_t k = root(i);
+            auto [it, fresh] = element_of.emplace(k, fe_.rigid_elements.size());
+            if (fresh) {
+                fe::RigidElement re;
+                re.name = ix_.path_of(*raws[k].r);
+                re.loc = raws[k].r->loc;
+                re.fe_model = raws[k].mi;
+                fe_.rigid_elements.push_back(std::move(re));
+                first.push_back(raws[k].r);
+            }
+            fe::RigidElement& re = fe_.rigid_elements[it->second];
+            if (i != k) re.merged.push_back(ix_.path_of(*raws[i].r));
+            re.nodes.insert(re.nodes.end(), raws[i].nodes.begin(), raws[i].nodes.end());
+        }
+        fe_.node_supported.resize(fe_.node_ids.size(), 0);
+        for (size_t e = 0; e < fe_.rigid_elements.size(); ++e) {
+            fe::RigidElement& re = fe_.rigid_elements[e];
+            std::sort(re.nodes.begin(), re.nodes.end());
+            re.nodes.erase(std::unique(re.nodes.begin(), re.nodes.end()), re.nodes.end());
+            const Record& rec = *first[e];
+            const std::string merged =
+                re.merged.empty() ? "" : " (merged with " + join_leaves(re.merged) + ": they share nodes)";
+            // Supported? Then it moves with that one body.
+            int on = -1;   // index of the first support met
+            for (int n : re.nodes) {
+                auto it = support_of_.find(n);
+                if (it == support_of_.end()) continue;
+                if (on < 0) {
+                    on = it->second;
+                    continue;
+                }
+                const fe::Support& a = fe_.supports[static_cast<size_t>(on)];
+                const fe::Support& b = fe_.supports[static_cast<size_t>(it->second)];
+                if (a.body == b.body) continue;
+                const int first_id = fe_.node_ids[static_cast<size_t>(first_node_of(re, on))];
+                ix_.fail(rec, "", "node " + std::to_string(first_id) + " is supported on " + body_name(a.body) + " (SUPPORT at " +
+                                      m_.where(a.loc) + ") and node " + std::to_string(fe_.node_ids[static_cast<size_t>(n)]) +
+                                      " on " + body_name(b.body) + " (SUPPORT at " + m_.where(b.loc) + ")" + merged +
+                                      ": a rigid element moves with one body");
+            }
+            if (on >= 0) {
+                re.free = false;
+                re.body = fe_.supports[static_cast<size_t>(on)].body;
+                fe::Support s;
+                s.body = re.body;
+                s.loc = re.loc;
+                for (int n : re.nodes)
+                    if (!support_of_.count(n)) {
+                        support_of_[n] = static_cast<int>(fe_.supports.size());
+                        fe_.node_supported[static_cast<size_t>(n)] = 1;
+                        s.nodes.push_back(n);
+                    }
+                if (!s.nodes.empty()) fe_.supports.push_back(std::move(s));
+                continue;
+            }
+            // Free: mass, centre and inertia about it of the nodal point masses (+ the shell
+            // nodes' rotational inertia, the same about every axis).
+            MassSum sum;   // about the first node: no cancellation far from the origin
+            const Vec3 ref = node_x0(re.nodes.front());
+            for (int n : re.nodes) sum.add(fe_.mass[static_cast<size_t>(n)], node_x0(n) - ref);
+            const MassProperties p = sum.properties();
+            if (!(p.mass > 0))
+                ix_.fail(rec, "", "its " + std::to_string(re.nodes.size()) + " nodes have no mass" + merged +
+                                      " (they belong to no element with density): a free rigid body needs mass; give its "
+                                      "groups nodes of elements with mass, or SUPPORT a node on a body");
+            re.mass = p.mass;
+            re.com0 = ref + p.com;
+            re.inertia = p.inertia;
+            if (!fe_.rot_inertia.empty())
+                for (int n : re.nodes) re.inertia += fe_.rot_inertia[static_cast<size_t>(n)] * Mat3::Identity();
+            const Vec3 pm = Eigen::SelfAdjointEigenSolver<Mat3>(re.inertia).eigenvalues();
+            if (!(pm[0] > 1e-9 * pm[2]))
+                ix_.fail(rec, "", "its nodes with mass lie on one line" + merged + " (principal moments of inertia " + fmt(pm[0]) +
+                                      " " + fmt(pm[1]) + " " + fmt(pm[2]) +
+                                      " kg*m^2): a free rigid body needs inertia about every axis; add nodes off that "
+                                      "line to its groups, or SUPPORT a node on a body");
+            re.inertia_inv = re.inertia.inverse();
+            re.offset.reserve(3 * re.nodes.size());
+            fe_.node_rigid.resize(fe_.node_ids.size(), -1);
+            for (int n : re.nodes) {
+                const Vec3 r = node_x0(n) - re.com0;
+                re.offset.insert(re.offset.end(), {r.x(), r.y(), r.z()});
+                fe_.node_rigid[static_cast<size_t>(n)] = static_cast<std::int32_t>(e);
+            }
+        }
+    }
+
+    Vec3 node_x0(int n) const {
+        const auto i = 3 * static_cast<size_t>(n);
+        return {fe_.x0[i], fe_.x0[i + 1], fe_.x0[i + 2]};
+    }
+    std::string body_name(int body) const {
+        return body < 0 ? std::string("the reference space")
+                        : "BODY \"" + leaf(m_.bodies[static_cast<size_t>(body)].name) + "\"";
+    }
+    int first_node_of(const fe::RigidElement& re, int support) const {
+        for (int n : re.nodes) {
+            auto it = support_of_.find(n);
+            if (it != support_of_.end() && it->second == support) return n;
+        }
+        return re.nodes.front();
+    }
+    static std::string join_leaves(const std::vector<std::string>& paths) {
+        std::string s;
+        for (const auto& p : paths) s += (s.empty() ? "" : ", ") + ("RIGID_ELEMENT \"" + leaf(p) + "\"");
+        return s;
+    }
+
+    bool in_free_rigid(size_t n) const { return !fe_.node_rigid.empty() && fe_.node_rigid[n] >= 0; }
+
+    // Rigid parts and massless (NULL) nodes cannot move on their own (a free rigid element
+    // moves them).
     void check_unsupported() {
         fe_.node_supported.resize(fe_.node_ids.size(), 0);
         for (const auto& b : fe_.blocks) {
@@ -525,7 +684,7 @@ private:
             for (int e = 0; e < b.count; ++e)
                 for (int k = 0; k < nn; ++k) {
                     const auto n = static_cast<size_t>(b.nodes[static_cast<size_t>(e * nn + k)]);
-                    if (fe_.node_supported[n]) continue;
+                    if (fe_.node_supported[n] || in_free_rigid(n)) continue;
                     if (p.rigid)
                         throw parser::DeckError(m_.where(p.loc) + ": PART \"" + leaf(p.name) + "\": node " +
                                                     std::to_string(fe_.node_ids[n]) + " of element " +
@@ -536,7 +695,7 @@ private:
                 }
         }
         for (size_t n = 0; n < fe_.node_ids.size(); ++n)
-            if (!fe_.node_supported[n] && !(fe_.mass[n] > 0)) {
+            if (!fe_.node_supported[n] && !in_free_rigid(n) && !(fe_.mass[n] > 0)) {
                 const fe::FeModelInfo& info = fe_.models[static_cast<size_t>(fe_.node_model[n])];
                 throw parser::DeckError(m_.where(info.loc) + ": FE_MODEL \"" + leaf(info.name) + "\": node " +
                                             std::to_string(fe_.node_ids[n]) +
@@ -609,6 +768,7 @@ private:
     std::vector<const Record*> part_record_;
     std::map<std::pair<int, int>, int> block_of_;
     std::unordered_map<const Record*, std::vector<int>> group_nodes_;
+    std::unordered_map<const Record*, int> group_model_;
     std::unordered_map<int, int> support_of_;
 };
 

@@ -100,6 +100,28 @@ void fe_summary(const Model& m, std::ostringstream& o) {
               << (s.body < 0 ? std::string("(reference space)") : m.bodies[static_cast<std::size_t>(s.body)].name) << "\n";
         }
     }
+    if (!F.rigid_elements.empty()) {
+        o << "  rigid elements (RIGID_ELEMENT; those sharing nodes are one)\n";
+        for (const auto& r : F.rigid_elements) {
+            double rm = 0;
+            Vec3 c = Vec3::Zero();
+            for (int n : r.nodes) {
+                const auto i = static_cast<std::size_t>(n);
+                rm += F.mass[i];
+                c += F.mass[i] * Vec3(F.x0[3 * i], F.x0[3 * i + 1], F.x0[3 * i + 2]);
+            }
+            if (rm > 0) c /= rm;
+            for (int k = 0; k < 3; ++k)
+                if (std::abs(c[k]) < 1e-12 * c.norm()) c[k] = 0;   // round-off of a symmetric mesh
+            std::string merged;
+            for (const auto& other : r.merged) merged += " + " + leaf(other);
+            o << "    " << r.name << merged << ": " << r.nodes.size() << " nodes, " << f("%.5g", rm) << " kg, centre of mass "
+              << f("%.5g", c.x()) << " " << f("%.5g", c.y()) << " " << f("%.5g", c.z()) << " m, "
+              << (r.free ? std::string("free")
+                         : "on " + (r.body < 0 ? std::string("(reference space)") : m.bodies[static_cast<std::size_t>(r.body)].name))
+              << "\n";
+        }
+    }
     bool any = false;
     for (const Body& b : m.bodies) any = any || b.compensate;
     if (!any) return;

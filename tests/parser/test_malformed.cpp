@@ -132,6 +132,10 @@ const std::vector<Case> kCases = {
     {"fe_foam_curve_not_monotone.xml", nullptr, 35, {"MATERIAL.FOAM", "LOAD_FUNC", "must not decrease", "(-0.5, -100000) to (-0.2, -150000)"}},
     {"fe_node_supported_twice.xml", nullptr, 29, {"SUPPORT \"Pad2_sup\": node 4 is already supported", "fe_node_supported_twice.xml:28", "one body"}},
     {"fe_shell_with_mooney_rivlin.xml", nullptr, 26, {"(SHELL4)", "has no plane-stress (shell, membrane) kernel"}},
+    {"fe_rigid_element_two_bodies.xml", nullptr, 35, {"RIGID_ELEMENT \"Pad_rig\": node 1 is supported on BODY \"Arm_bod\"", "node 7 on BODY \"Hand_bod\"", "fe_rigid_element_two_bodies.xml:33", "moves with one body"}},
+    {"fe_rigid_element_no_mass.xml", nullptr, 25, {"RIGID_ELEMENT \"Ghost_rig\": its 8 nodes have no mass", "needs mass"}},
+    {"fe_rigid_element_on_a_line.xml", nullptr, 21, {"RIGID_ELEMENT \"Rod_rig\": its nodes with mass lie on one line", "inertia about every axis"}},
+    {"fe_rigid_element_unknown_group.xml", nullptr, 21, {"RIGID_ELEMENT \"Rod_rig\": GROUP_LIST=\"Rod_gpr\"", "no such group", "(did you mean \"Rod_grp\"?)"}},
     // Numbers and expressions
     {"bad_number.xml", nullptr, 5, {"BODY.RIGID \"Arm_bod\": MASS=\"1,5\"", "unexpected ','"}},
     {"bad_expression.xml", nullptr, 6, {"MASS=\"#M*(1+0.5\"", "missing ')'"}},

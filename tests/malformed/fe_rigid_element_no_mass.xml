@@ -1,0 +1,28 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<MADYMO RELEASE="R2021">
+  <CONTROL_ANALYSIS.TIME TIME_END="0.01" TIME_STEP="1e-5"/>
+  <SYSTEM.MODEL ID="1" NAME="Arm">
+    <FE_MODEL ID="1" NAME="Pad_fem">
+      <TABLE TYPE="COORDINATE.CARTESIAN"><![CDATA[
+        | ID X Y Z |
+        1 0   0   0
+        2 0.1 0   0
+        3 0.1 0.1 0
+        4 0   0.1 0
+        5 0   0   0.1
+        6 0.1 0   0.1
+        7 0.1 0.1 0.1
+        8 0   0.1 0.1
+      ]]></TABLE>
+      <TABLE TYPE="ELEMENT.HEXA8"><![CDATA[
+        | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |
+        1 1 1 2 3 4 5 6 7 8
+      ]]></TABLE>
+      <MATERIAL.NULL ID="1" NAME="Ghost_mat"/>
+      <PROPERTY.SOLID8 ID="1" NAME="Pad_prp"/>
+      <PART ID="1" NAME="Ghost_prt" MATERIAL="Ghost_mat" PROPERTY="Pad_prp"/>
+      <GROUP_FE NAME="Ghost_grp" PART_LIST="Ghost_prt"/>
+      <RIGID_ELEMENT NAME="Ghost_rig" GROUP_LIST="Ghost_grp"/>
+    </FE_MODEL>
+  </SYSTEM.MODEL>
+</MADYMO>
