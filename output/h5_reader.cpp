@@ -564,6 +564,13 @@ bool RunFile::exists(std::string_view object) const {
     return impl_->object_exists(str(object));
 }
 
+std::vector<RunFile::Member> RunFile::members(std::string_view group) const {
+    Hdf5Lock lock;
+    std::vector<Member> out;
+    for (auto& [name, is_dataset] : impl_->children(str(group))) out.push_back({std::move(name), is_dataset});
+    return out;
+}
+
 void recover_run_file(const std::string& path) {
     Hdf5Lock lock;
     std::error_code ec;

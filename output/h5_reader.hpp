@@ -111,6 +111,13 @@ public:
     std::vector<std::int64_t> read_ints(std::string_view dataset) const;
     std::vector<std::string> read_strings(std::string_view dataset) const;
     bool exists(std::string_view object) const;
+    // The members of a group, in creation order: name, and whether it is a dataset (else a
+    // group). UserError naming the file when there is no such group.
+    struct Member {
+        std::string name;
+        bool dataset = false;
+    };
+    std::vector<Member> members(std::string_view group) const;
 
 private:
     struct Impl;

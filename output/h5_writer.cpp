@@ -94,6 +94,21 @@ struct Output {
     Dset d;
 };
 
+// A dataset sampled with the kinematics (add_kinematics_field).
+struct Field {
+    std::string path;
+    std::size_t rows = 0, components = 0;   // [m, rows] when components == 0
+    std::string unit;
+    std::vector<std::pair<std::string, std::string>> attributes;
+    std::size_t offset = 0;                 // in a kinematics field row
+    std::size_t values() const { return rows * std::max<std::size_t>(components, 1); }
+    Dset d;
+};
+
+struct GroupAttribute {
+    std::string group, name, value;
+};
+
 struct PendingInjury {
     std::string name;
     double value;
@@ -129,6 +144,10 @@ struct RunWriter::Impl {
     Stream kin;
     std::vector<double> kin_pos, kin_quat, kin_nodes;  // [cap][nb*3], [cap][nb*4], [cap][nn*3]
     Dset pos_d, quat_d, nodes_d;
+    std::vector<Field> fields;
+    std::size_t field_values = 0;
+    std::vector<double> kin_fields;                    // [cap][field_values]
+    std::vector<GroupAttribute> group_attributes;
 
     std::optional<Mesh> mesh;
     std::vector<PendingInjury> injuries;
@@ -186,6 +205,38 @@ struct RunWriter::Impl {
         H5Pset_link_creation_order(gcpl.id, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
         return Own(check_id(H5Gcreate2(file, name, H5P_DEFAULT, gcpl.id, H5P_DEFAULT),
                             std::string("creating group ") + name));
+    }
+
+    // The group at an absolute path, created (with its parents, members in creation order)
+    // when missing.
+    Own ensure_group(const std::string& where) {
+        std::size_t at = 1;
+        for (;;) {
+            const std::size_t slash = where.find('/', at);
+            const std::string prefix = where.substr(0, slash);
+            const htri_t exists = H5Lexists(file, prefix.c_str(), H5P_DEFAULT);
+            if (exists < 0) io_error("looking up " + prefix);
+            if (exists == 0) (void)group(prefix.c_str());
+            if (slash == std::string::npos) break;
+            at = slash + 1;
+        }
+        return Own(check_id(H5Gopen2(file, where.c_str(), H5P_DEFAULT), "opening group " + where));
+    }
+
+    // Appends `rows` rows of one field from the row-major [rows][field_values] buffer (its
+    // values at columns [f.offset, f.offset + f.values())) to its dataset, which has `old` rows.
+    void append_field(const Field& f, hsize_t old, hsize_t rows) {
+        const hsize_t dims[3] = {old + rows, hsize_t(f.rows), hsize_t(f.components)};
+        check(H5Dset_extent(f.d.id, dims), "extending", f.d.name);
+        if (rows == 0) return;
+        const hsize_t fstart[3] = {old, 0, 0}, fcount[3] = {rows, hsize_t(f.rows), hsize_t(f.components)};
+        const hsize_t mdims[2] = {rows, hsize_t(field_values)}, mstart[2] = {0, hsize_t(f.offset)},
+                      mcount[2] = {rows, hsize_t(f.values())};
+        Own fs(H5Dget_space(f.d.id));
+        Own ms(H5Screate_simple(2, mdims, nullptr));
+        check(H5Sselect_hyperslab(fs.id, H5S_SELECT_SET, fstart, nullptr, fcount, nullptr), "selecting in", f.d.name);
+        check(H5Sselect_hyperslab(ms.id, H5S_SELECT_SET, mstart, nullptr, mcount, nullptr), "selecting in", f.d.name);
+        check(H5Dwrite(f.d.id, H5T_NATIVE_DOUBLE, ms.id, fs.id, H5P_DEFAULT, kin_fields.data()), "writing", f.d.name);
     }
 
     // An extendible float64 dataset of shape [0, inner...], chunked [rows_per_chunk, inner...].
@@ -351,7 +402,7 @@ struct RunWriter::Impl {
         {
             const Own grp = group("/kinematics");
             const hid_t g = grp.id;
-            kin.cap = clamp_rows(8 * (nb * 7 + n_nodes * 3 + 1), 1, 1024);
+            kin.cap = clamp_rows(8 * (nb * 7 + n_nodes * 3 + field_values + 1), 1, 1024);
             kin.time_d = extendible(g, "/kinematics", "time", {}, 256, "s");
             const hsize_t brows = chunk_rows(8 * 4 * std::max<std::size_t>(nb, 1));
             pos_d = extendible(g, "/kinematics", "body_position", {hsize_t(nb), 3}, brows, "m");
@@ -399,6 +450,20 @@ struct RunWriter::Impl {
             }
         }
         group("/injury");  // filled on complete/fail
+        // Fields sampled with the kinematics (e.g. /fe/<OUTPUT>/<type>/stress).
+        for (auto& fd : fields) {
+            const std::size_t slash = fd.path.rfind('/');
+            const std::string parent = fd.path.substr(0, slash), leaf = fd.path.substr(slash + 1);
+            const Own g = ensure_group(parent);
+            std::vector<hsize_t> inner{hsize_t(fd.rows)};
+            if (fd.components > 0) inner.push_back(hsize_t(fd.components));
+            fd.d = extendible(g.id, parent, leaf, inner, chunk_rows(8 * fd.values()), fd.unit.c_str(), 32768);
+            for (const auto& [name, value] : fd.attributes) attr(fd.d.id, name.c_str(), value, fd.d.name);
+        }
+        for (const auto& ga : group_attributes) {
+            const Own g = ensure_group(ga.group);
+            attr(g.id, ga.name.c_str(), ga.value, ga.group);
+        }
 
         th.time.assign(th.cap, 0.0);
         th_buf.assign(th.cap * th_cols, 0.0);
@@ -408,6 +473,7 @@ struct RunWriter::Impl {
         kin_pos.assign(kin.cap * nb * 3, 0.0);
         kin_quat.assign(kin.cap * nb * 4, 0.0);
         kin_nodes.assign(kin.cap * n_nodes * 3, 0.0);
+        kin_fields.assign(kin.cap * field_values, 0.0);
 
         // From here on the file is always consistent on disk: HDF5 orders its metadata
         // writes so that a reader (or a crash) sees a valid file at every moment.
@@ -434,6 +500,7 @@ struct RunWriter::Impl {
             append_rows(pos_d, kin.committed, kin.pending, nb, 3, 3, kin_pos.data());
             append_rows(quat_d, kin.committed, kin.pending, nb, 4, 3, kin_quat.data());
             append_rows(nodes_d, kin.committed, kin.pending, n_nodes, 3, 3, kin_nodes.data());
+            for (const auto& fd : fields) append_field(fd, kin.committed, kin.pending);
         }
         check(H5Fflush(file, H5F_SCOPE_LOCAL), "flushing", path);
         for (Stream* s : {&th, &en, &kin})
@@ -456,6 +523,7 @@ struct RunWriter::Impl {
         close(pos_d);
         close(quat_d);
         close(nodes_d);
+        for (auto& fd : fields) close(fd.d);
     }
 
     void finish(std::string status, std::string message, const RunStats& stats, bool rethrow) {
@@ -629,6 +697,45 @@ void RunWriter::set_mesh(Mesh mesh) {
     m.mesh = std::move(mesh);
 }
 
+std::size_t RunWriter::add_kinematics_field(std::string path, std::size_t rows, std::size_t components,
+                                            std::string unit,
+                                            std::vector<std::pair<std::string, std::string>> attributes) {
+    Impl& m = *impl_;
+    m.require_setup("add_kinematics_field");
+    if (path.size() < 2 || path[0] != '/' || path.back() == '/' || path.find("//") != std::string::npos)
+        throw std::invalid_argument("RunWriter::add_kinematics_field: '" + path + "' is not an absolute dataset path");
+    for (const char* reserved : {"/run", "/time_history", "/energy", "/kinematics", "/mesh", "/injury"}) {
+        const std::string r = reserved;
+        if (path == r || path.rfind(r + "/", 0) == 0)
+            throw std::invalid_argument("RunWriter::add_kinematics_field: '" + path + "' is inside " + r);
+    }
+    for (const auto& f : m.fields)
+        if (f.path == path || f.path.rfind(path + "/", 0) == 0 || path.rfind(f.path + "/", 0) == 0)
+            throw UserError("run file: the field '" + path + "' collides with '" + f.path + "'");
+    if (rows == 0) throw std::invalid_argument("RunWriter::add_kinematics_field: '" + path + "' has no rows");
+    Field f;
+    f.path = std::move(path);
+    f.rows = rows;
+    f.components = components;
+    f.unit = std::move(unit);
+    f.attributes = std::move(attributes);
+    f.offset = m.field_values;
+    m.field_values += f.values();
+    m.fields.push_back(std::move(f));
+    return m.fields.back().offset;
+}
+
+void RunWriter::set_group_attribute(std::string group, std::string name, std::string value) {
+    Impl& m = *impl_;
+    m.require_setup("set_group_attribute");
+    bool known = false;
+    for (const auto& f : m.fields) known = known || f.path.rfind(group + "/", 0) == 0;
+    if (!known)
+        throw std::invalid_argument("RunWriter::set_group_attribute: '" + group +
+                                    "' is not a group of a declared kinematics field");
+    m.group_attributes.push_back({std::move(group), std::move(name), std::move(value)});
+}
+
 void RunWriter::set_expected_samples(std::size_t n) {
     impl_->flush_every = n == 0 ? 0 : std::max<std::size_t>(1, (n + 99) / 100);
 }
@@ -668,7 +775,8 @@ void RunWriter::append_energy(double t, std::span<const double> values) {
 }
 
 void RunWriter::append_kinematics(double t, std::span<const double> body_positions,
-                                  std::span<const double> body_quaternions, std::span<const double> node_coordinates) {
+                                  std::span<const double> body_quaternions, std::span<const double> node_coordinates,
+                                  std::span<const double> fields) {
     Impl& m = *impl_;
     if (m.state != Impl::State::started) {
         Hdf5Lock lock;
@@ -681,7 +789,12 @@ void RunWriter::append_kinematics(double t, std::span<const double> body_positio
                                     std::to_string(body_positions.size()) + ", " +
                                     std::to_string(body_quaternions.size()) + " and " +
                                     std::to_string(node_coordinates.size()));
+    if (fields.size() != m.field_values)
+        throw std::invalid_argument("RunWriter::append_kinematics: " + std::to_string(fields.size()) +
+                                    " field values for " + std::to_string(m.field_values));
     const std::size_t i = m.kin.pending;
+    if (m.field_values > 0)
+        std::memcpy(m.kin_fields.data() + i * m.field_values, fields.data(), m.field_values * sizeof(double));
     if (nb > 0) {
         std::memcpy(m.kin_pos.data() + i * nb * 3, body_positions.data(), nb * 3 * sizeof(double));
         std::memcpy(m.kin_quat.data() + i * nb * 4, body_quaternions.data(), nb * 4 * sizeof(double));
@@ -724,6 +837,7 @@ void RunWriter::fail(std::string_view message, const RunStats& stats) {
 
 const std::string& RunWriter::path() const { return impl_->path; }
 std::size_t RunWriter::time_history_columns() const { return impl_->th_cols; }
+std::size_t RunWriter::kinematics_field_values() const { return impl_->field_values; }
 const std::vector<std::string>& RunWriter::energy_kinds() const { return impl_->energy_kinds; }
 std::size_t RunWriter::flushed_samples() const { return impl_->th.committed; }
 bool RunWriter::finished() const { return impl_->state == Impl::State::finished; }

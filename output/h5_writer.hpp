@@ -28,6 +28,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace occ::output {
@@ -88,6 +89,16 @@ public:
     // mesh's node count is used and there are no bodies).
     void declare_kinematics(std::vector<std::string> body_names, std::size_t n_nodes);
     void set_mesh(Mesh mesh);
+    // A field sampled with the kinematics: float64 dataset `path` (absolute, e.g.
+    // "/fe/STRESS/hex8/von_mises"; its groups are created, never inside /time_history,
+    // /energy, /kinematics, /mesh, /run or /injury) of shape [m, rows] (components 0) or
+    // [m, rows, components], one row per /kinematics/time entry, fill value NaN, with the
+    // `unit` attribute and `attributes` (strings). Returns the offset of its rows * max(1,
+    // components) values in the `fields` span of append_kinematics.
+    std::size_t add_kinematics_field(std::string path, std::size_t rows, std::size_t components, std::string unit,
+                                     std::vector<std::pair<std::string, std::string>> attributes = {});
+    // A string attribute on a group of a declared field's path (e.g. "/fe/STRESS"), set at start.
+    void set_group_attribute(std::string group, std::string name, std::string value);
     // Expected number of time-history samples: the writer flushes every 1 % of it.
     // May also be called after start().
     void set_expected_samples(std::size_t n);
@@ -98,9 +109,12 @@ public:
     void append_time_history_sample(double t, std::span<const double> row);
     // values: energy_kinds().size() values, J.
     void append_energy(double t, std::span<const double> values);
-    // positions [n_bodies*3] m, quaternions [n_bodies*4] (w x y z), nodes [n_nodes*3] m.
+    // positions [n_bodies*3] m, quaternions [n_bodies*4] (w x y z), nodes [n_nodes*3] m,
+    // fields: kinematics_field_values() values, the declared fields' in declaration order
+    // (empty when none is declared).
     void append_kinematics(double t, std::span<const double> body_positions,
-                           std::span<const double> body_quaternions, std::span<const double> node_coordinates);
+                           std::span<const double> body_quaternions, std::span<const double> node_coordinates,
+                           std::span<const double> fields = {});
     void flush();
 
     // --- the end -------------------------------------------------------------
@@ -113,6 +127,7 @@ public:
 
     const std::string& path() const;
     std::size_t time_history_columns() const;
+    std::size_t kinematics_field_values() const;
     const std::vector<std::string>& energy_kinds() const;
     // Time-history samples in the file as of the last flush.
     std::size_t flushed_samples() const;

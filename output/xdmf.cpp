@@ -3,6 +3,8 @@
 #include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "common/error.hpp"
 #include "output/h5_reader.hpp"
@@ -44,6 +46,32 @@ std::string write_xdmf(const std::string& h5_path) {
         throw UserError("run file '" + h5_path + "': /kinematics/node_coordinates does not match /mesh/node_ids (" +
                         std::to_string(nn) + " nodes) and /kinematics/time (" + std::to_string(times.size()) +
                         " frames)");
+    // Cell fields sampled with the kinematics, /fe/<OUTPUT>/<type>/<field> [m, n_elements(, k)]
+    // (OUTPUT_FE ELEMENT_STRESS=ON): a cell attribute "<OUTPUT>/<field>" on that type's grid.
+    struct CellField {
+        std::string name, path;
+        std::vector<std::size_t> shape;
+    };
+    std::vector<std::pair<std::string, std::vector<CellField>>> cell_fields;   // per element type
+    for (const auto& b : blocks) cell_fields.push_back({b.type, {}});
+    if (f.exists("/fe"))
+        for (const auto& out : f.members("/fe")) {
+            if (out.dataset) continue;
+            for (const auto& type : f.members("/fe/" + out.name)) {
+                if (type.dataset) continue;
+                for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+                    if (blocks[bi].type != type.name) continue;
+                    for (const auto& d : f.members("/fe/" + out.name + "/" + type.name)) {
+                        if (!d.dataset) continue;
+                        const std::string path = "/fe/" + out.name + "/" + type.name + "/" + d.name;
+                        const auto sh = f.shape(path);
+                        if ((sh.size() != 2 && sh.size() != 3) || sh[1] != blocks[bi].n_elements || sh[0] < times.size())
+                            continue;   // not a per-element field of every frame
+                        cell_fields[bi].second.push_back({out.name + "/" + d.name, path, sh});
+                    }
+                }
+            }
+        }
     const std::string h5 = std::filesystem::path(h5_path).filename().string();
     const std::string nns = std::to_string(nn);
     const std::string coord_dims = std::to_string(coord_shape[0]) + " " + nns + " 3";
@@ -61,7 +89,8 @@ std::string write_xdmf(const std::string& h5_path) {
                  "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n";
             x += "        <Time Value=\"" + number(times[i]) + "\"/>\n";
         }
-        for (const auto& b : blocks) {
+        for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+            const auto& b = blocks[bi];
             const char* xdmf_type = nullptr;
             for (const auto& t : topologies)
                 if (b.type == t.type) xdmf_type = t.xdmf;
@@ -89,6 +118,20 @@ std::string write_xdmf(const std::string& h5_path) {
             x += ind + "    <DataItem Dimensions=\"" + ne + "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" + h5 +
                  ":/mesh/" + b.type + "/part</DataItem>\n";
             x += ind + "  </Attribute>\n";
+            for (const CellField& c : cell_fields[bi].second) {
+                // That frame of the field, in XDMF 3's subset syntax as the geometry.
+                const bool tensor = c.shape.size() == 3;
+                const std::string k = tensor ? std::to_string(c.shape[2]) : "";
+                const std::string dims = ne + (tensor ? " " + k : "");
+                const std::string space = std::to_string(c.shape[0]) + " " + dims;
+                const std::string subset = tensor ? std::to_string(i) + " 0 0:1 1 1:1 " + ne + " " + k + ":" + space
+                                                  : std::to_string(i) + " 0:1 1:1 " + ne + ":" + space;
+                x += ind + "  <Attribute Name=\"" + c.name + "\" AttributeType=\"" + (tensor ? "Matrix" : "Scalar") +
+                     "\" Center=\"Cell\">\n";
+                x += ind + "    <DataItem Dimensions=\"" + dims + "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" +
+                     h5 + ":" + c.path + "|" + subset + "</DataItem>\n";
+                x += ind + "  </Attribute>\n";
+            }
             x += ind + "  <Attribute Name=\"node_id\" AttributeType=\"Scalar\" Center=\"Node\">\n";
             x += ind + "    <DataItem Dimensions=\"" + nns + "\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">" +
                  h5 + ":/mesh/node_ids</DataItem>\n";

@@ -3,7 +3,10 @@
 // opens the deforming mesh: a temporal collection with one grid per /kinematics/time
 // entry; geometry = that frame of /kinematics/node_coordinates (an XDMF 3 subset of
 // the HDF5 dataset, "run.h5:/kinematics/node_coordinates|start:stride:count:dims"),
-// topology = /mesh/<type>/connectivity, cell attribute "part", point attribute "node_id".
+// topology = /mesh/<type>/connectivity, cell attribute "part", point attribute "node_id",
+// and a cell attribute "<OUTPUT>/<field>" for each /fe/<OUTPUT>/<type>/<field> dataset
+// [frames, elements] (Scalar) or [frames, elements, k] (Matrix, k components) of that
+// type (OUTPUT_FE ELEMENT_STRESS=ON: stress, von_mises, ...), that frame of it.
 // The .xdmf refers to the .h5 by its file name: keep the two side by side.
 #include <string>
 

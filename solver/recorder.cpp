@@ -1,6 +1,9 @@
 #include "solver/recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
 #include <stdexcept>
 
 #include "solver/mb/multibody.hpp"
@@ -9,7 +12,22 @@ namespace occ::solver {
 
 namespace {
 
-// The FE mesh as /mesh holds it (XDMF / VTK cell types; MADYMO's node orders are VTK's).
+// The /mesh element type of a formulation (XDMF / VTK cell types).
+const char* mesh_type(fe::Formulation f) {
+    switch (f) {
+        case fe::Formulation::Truss: return "bar2";
+        case fe::Formulation::Membrane3:
+        case fe::Formulation::Shell3: return "tri3";
+        case fe::Formulation::Membrane4:
+        case fe::Formulation::Shell4: return "quad4";
+        case fe::Formulation::Tetra4: return "tet4";
+        case fe::Formulation::Solid8Reduced:
+        case fe::Formulation::Solid8Full: return "hex8";
+    }
+    return "?";
+}
+
+// The FE mesh as /mesh holds it (MADYMO's node orders are VTK's).
 output::Mesh fe_mesh(const Model& model) {
     const fe::FeModel& F = model.fe;
     output::Mesh mesh;
@@ -17,16 +35,7 @@ output::Mesh fe_mesh(const Model& model) {
     for (const fe::Part& p : F.parts) mesh.part_names.push_back(p.name);
     for (const fe::ElementBlock& b : F.blocks) {
         output::ElementBlock out;
-        switch (b.formulation) {
-            case fe::Formulation::Truss: out.type = "bar2"; break;
-            case fe::Formulation::Membrane3:
-            case fe::Formulation::Shell3: out.type = "tri3"; break;
-            case fe::Formulation::Membrane4:
-            case fe::Formulation::Shell4: out.type = "quad4"; break;
-            case fe::Formulation::Tetra4: out.type = "tet4"; break;
-            case fe::Formulation::Solid8Reduced:
-            case fe::Formulation::Solid8Full: out.type = "hex8"; break;
-        }
+        out.type = mesh_type(b.formulation);
         out.connectivity.assign(b.nodes.begin(), b.nodes.end());
         out.part.assign(static_cast<std::size_t>(b.count), b.part);
         out.element_ids.assign(b.ids.begin(), b.ids.end());
@@ -188,6 +197,7 @@ Recorder::Recorder(const Model& model, output::RunWriter& writer, std::size_t ex
         }
     for (auto& k : kept_) k.values.reserve(expected_samples + 2);
     if (!kept_.empty()) times_.reserve(expected_samples + 2);
+    declare_element_stress();
     writer.declare_energy({"potential", "balance_error", "restraint_elastic", "restraint_hysteresis", "restraint_damping"});
     std::vector<std::string> names;
     for (const auto& b : model.bodies) names.push_back(b.name);
@@ -197,10 +207,109 @@ Recorder::Recorder(const Model& model, output::RunWriter& writer, std::size_t ex
     writer.start();
     row_.assign(writer.time_history_columns(), 0.0);
     energy_.assign(writer.energy_kinds().size(), 0.0);
+    fields_.assign(writer.kinematics_field_values(), std::numeric_limits<double>::quiet_NaN());
     positions_.assign(model.bodies.size() * 3, 0.0);
     quaternions_.assign(model.bodies.size() * 4, 0.0);
     initial_point_.assign(model.body_outputs.size(), Vec3::Zero());
     initial_rel_.assign(model.body_rel_outputs.size(), Vec3::Zero());
+}
+
+// OUTPUT_FE ELEMENT_STRESS=ON: /fe/<NAME>/<type>/{stress, von_mises, ...}, one row per element
+// of /mesh/<type> (the elements of the parts not written stay NaN), sampled with the kinematics.
+void Recorder::declare_element_stress() {
+    const fe::FeModel& F = model_.fe;
+    // The /mesh types in the writer's order (first appearance) and each block's first row there.
+    std::vector<std::string> types;
+    std::vector<std::size_t> type_rows, block_row(F.blocks.size(), 0);
+    std::vector<int> block_type(F.blocks.size(), 0);
+    for (std::size_t b = 0; b < F.blocks.size(); ++b) {
+        const std::string type = mesh_type(F.blocks[b].formulation);
+        const auto it = std::find(types.begin(), types.end(), type);
+        const auto t = static_cast<std::size_t>(it - types.begin());
+        if (it == types.end()) {
+            types.push_back(type);
+            type_rows.push_back(0);
+        }
+        block_type[b] = static_cast<int>(t);
+        block_row[b] = type_rows[t];
+        type_rows[t] += static_cast<std::size_t>(F.blocks[b].count);
+    }
+    std::size_t largest = 0;
+    for (const auto& o : model_.fe_outputs) {
+        if (!o.element_stress || o.stress_blocks.empty()) continue;
+        std::string parts;
+        for (int p : o.parts)
+            if (!F.parts[static_cast<std::size_t>(p)].rigid)
+                parts += (parts.empty() ? "" : " ") + F.parts[static_cast<std::size_t>(p)].name;
+        for (std::size_t t = 0; t < types.size(); ++t) {
+            bool any = false, shell = false, plastic = false;
+            for (int b : o.stress_blocks) {
+                if (block_type[static_cast<std::size_t>(b)] != static_cast<int>(t)) continue;
+                const fe::ElementBlock& blk = F.blocks[static_cast<std::size_t>(b)];
+                const fe::Part& part = F.parts[static_cast<std::size_t>(blk.part)];
+                any = true;
+                shell = shell || blk.formulation == fe::Formulation::Shell4 || blk.formulation == fe::Formulation::Shell3;
+                plastic = plastic || F.materials[static_cast<std::size_t>(part.material)].kind == fe::MaterialKind::IsoPla;
+            }
+            if (!any) continue;
+            const std::string g = "/fe/" + o.name + "/" + types[t];
+            const std::vector<std::pair<std::string, std::string>> common = {{"time", "/kinematics/time"},
+                                                                             {"mesh", "/mesh/" + types[t]}};
+            auto with = [&](std::vector<std::pair<std::string, std::string>> a) {
+                a.insert(a.end(), common.begin(), common.end());
+                return a;
+            };
+            const char* comps = "XX YY ZZ XY YZ ZX";
+            const std::size_t n = type_rows[t];
+            StressBlock base;
+            base.stress = writer_.add_kinematics_field(
+                g + "/stress", n, 6, "Pa",
+                with({{"components", comps}, {"frame", "global"},
+                      {"description", "Cauchy stress, mean over the element's integration points (shells: through "
+                                      "the thickness)"}}));
+            base.von_mises = writer_.add_kinematics_field(
+                g + "/von_mises", n, 0, "Pa", with({{"description", "von Mises stress of the mean stress"}}));
+            if (shell) {
+                base.bottom = writer_.add_kinematics_field(
+                    g + "/stress_bottom", n, 6, "Pa",
+                    with({{"components", comps}, {"frame", "global"},
+                          {"description", "shells: the through-thickness linear part of the stress at z = -t/2 "
+                                          "(others: the mean)"}}));
+                base.top = writer_.add_kinematics_field(
+                    g + "/stress_top", n, 6, "Pa",
+                    with({{"components", comps}, {"frame", "global"},
+                          {"description", "shells: the through-thickness linear part of the stress at z = +t/2 "
+                                          "(others: the mean)"}}));
+                base.von_mises_max = writer_.add_kinematics_field(
+                    g + "/von_mises_max", n, 0, "Pa",
+                    with({{"description", "shells: the larger von Mises stress of stress_bottom and stress_top"}}));
+            }
+            if (plastic)
+                base.plastic = writer_.add_kinematics_field(
+                    g + "/plastic_strain", n, 0, "1",
+                    with({{"description", "MATERIAL.ISOPLA: equivalent plastic strain, mean over the points (0 for "
+                                          "other materials)"}}));
+            for (int b : o.stress_blocks) {
+                if (block_type[static_cast<std::size_t>(b)] != static_cast<int>(t)) continue;
+                const std::size_t r = block_row[static_cast<std::size_t>(b)];
+                StressBlock sb = base;
+                sb.block = b;
+                sb.stress += 6 * r;
+                sb.von_mises += r;
+                if (shell) {
+                    sb.bottom += 6 * r;
+                    sb.top += 6 * r;
+                    sb.von_mises_max += r;
+                }
+                if (plastic) sb.plastic += r;
+                stress_blocks_.push_back(sb);
+                largest = std::max(largest, static_cast<std::size_t>(F.blocks[static_cast<std::size_t>(b)].count));
+            }
+        }
+        writer_.set_group_attribute("/fe/" + o.name, "parts", parts);
+        writer_.set_group_attribute("/fe/" + o.name, "time", "/kinematics/time");
+    }
+    stress_scratch_.assign(largest * fe::kStressValues, 0.0);
 }
 
 void Recorder::begin(const mb::MbState& state, const mb::RestraintState* restraints) {
@@ -347,8 +456,31 @@ void Recorder::sample_kinematics(const mb::MbState& state) {
         quaternions_[4 * b + 2] = q.y();
         quaternions_[4 * b + 3] = q.z();
     }
-    if (fe_) writer_.append_kinematics(state.time, positions_, quaternions_, fe_->x);
-    else writer_.append_kinematics(state.time, positions_, quaternions_, {});
+    if (fe_) {
+        // OUTPUT_FE ELEMENT_STRESS=ON: the written blocks' element stress at this frame.
+        for (const StressBlock& sb : stress_blocks_) {
+            const auto b = static_cast<std::size_t>(sb.block);
+            const std::size_t n = static_cast<std::size_t>(model_.fe.blocks[b].count);
+            fe::element_stress(model_.fe, model_.functions, *fe_, sb.block,
+                               std::span<double>(stress_scratch_.data(), n * fe::kStressValues));
+            for (std::size_t e = 0; e < n; ++e) {
+                const double* r = stress_scratch_.data() + e * fe::kStressValues;
+                for (int k = 0; k < 6; ++k) fields_[sb.stress + 6 * e + k] = r[k];
+                fields_[sb.von_mises + e] = fe::von_mises(r);
+                if (sb.bottom != npos)
+                    for (int k = 0; k < 6; ++k) {
+                        fields_[sb.bottom + 6 * e + k] = r[6 + k];
+                        fields_[sb.top + 6 * e + k] = r[12 + k];
+                    }
+                if (sb.von_mises_max != npos)
+                    fields_[sb.von_mises_max + e] = std::max(fe::von_mises(r + 6), fe::von_mises(r + 12));
+                if (sb.plastic != npos) fields_[sb.plastic + e] = r[18];
+            }
+        }
+        writer_.append_kinematics(state.time, positions_, quaternions_, fe_->x, fields_);
+    } else {
+        writer_.append_kinematics(state.time, positions_, quaternions_, {}, fields_);
+    }
 }
 
 }  // namespace occ::solver

@@ -44,6 +44,17 @@ private:
     output::RunWriter& writer_;
     const fe::FeState* fe_ = nullptr;
     std::vector<double> row_, energy_, positions_, quaternions_;
+    // OUTPUT_FE ELEMENT_STRESS=ON: per written block, where its elements' values go in the
+    // kinematics field row (offsets of its first element; npos: the dataset is not written).
+    static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+    struct StressBlock {
+        int block = -1;
+        std::size_t stress = 0, von_mises = 0, bottom = npos, top = npos, von_mises_max = npos, plastic = npos;
+    };
+    std::vector<StressBlock> stress_blocks_;
+    std::vector<double> fields_;          // the kinematics field row (NaN where no element is written)
+    std::vector<double> stress_scratch_;  // kStressValues per element of the largest written block
+    void declare_element_stress();
     std::vector<Vec3> initial_point_;
     std::vector<Vec3> initial_rel_;                      // OUTPUT_BODY_REL positions at the start (LIN_DISP)
     std::vector<std::vector<int>> restraint_columns_;   // per OUTPUT_RESTRAINT: the Dof indices (KELVIN: {0})

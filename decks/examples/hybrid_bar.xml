@@ -155,5 +155,5 @@
   <LOAD.SYSTEM_ACC NAME="Gravity" AZ_FUNC="Gravity_fun" SYSTEM_LIST="Arm"/>
   <OUTPUT_JOINT_DOF NAME="Hinge_angle" JOINT="/Arm/Hinge_jnt"/>
   <OUTPUT_JOINT_CONSTRAINT NAME="Hinge_force" JOINT="/Arm/Hinge_jnt" SIGNAL_TYPE="FORCE"/>
-  <OUTPUT_FE NAME="Bar_energy" FE_MODEL="/Arm/Bar_fem"/>
+  <OUTPUT_FE NAME="Bar_energy" FE_MODEL="/Arm/Bar_fem" ELEMENT_STRESS="ON"/>
 </MADYMO>

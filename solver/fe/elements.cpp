@@ -1,5 +1,7 @@
 #include "solver/fe/elements.hpp"
 
+#include <algorithm>
+
 #include "solver/fe/kernels.hpp"
 
 namespace occ::solver::fe {
@@ -50,6 +52,7 @@ const char* formulation_name(Formulation f) {
 #define OCC_FORCES(name) forces_##name(ctx, begin, end, x, v, dt, state)
 #define OCC_STEPS(name) time_steps_##name(ctx, x, state)
 #define OCC_VOLUME(name) volume_##name(ctx, element, x)
+#define OCC_STRESS(name) stress_##name(ctx, x, state, out)
 
 void init_block_state(const KernelContext& ctx, const double* x0, BlockState& state) { OCC_FE_DISPATCH(OCC_INIT) }
 
@@ -64,6 +67,14 @@ void initial_time_steps(const KernelContext& ctx, const double* x, BlockState& s
 double element_volume(const KernelContext& ctx, int element, const double* x) {
     OCC_FE_DISPATCH(OCC_VOLUME)
     return 0;
+}
+
+void element_stress(const KernelContext& ctx, const double* x, const BlockState& state, double* out) {
+    if (ctx.part.rigid) {   // rigid and NULL parts: no stress is computed
+        std::fill(out, out + static_cast<std::ptrdiff_t>(kStressValues) * ctx.block.count, 0.0);
+        return;
+    }
+    OCC_FE_DISPATCH(OCC_STRESS)
 }
 
 }  // namespace occ::solver::fe

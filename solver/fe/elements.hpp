@@ -79,4 +79,32 @@ void initial_time_steps(const KernelContext& ctx, const double* x, BlockState& s
 // (truss) in the geometry x: the lumped mass and the checks use it.
 double element_volume(const KernelContext& ctx, int element, const double* x);
 
+// ---- Element stress for output (OUTPUT_FE ELEMENT_STRESS=ON; the recorder calls it at output
+// times only). Every element of the block, at the geometry x of the state (the one its stress
+// belongs to: after a step, x(n+1)), kStressValues doubles per element into out:
+//   [0, 6)   the Cauchy stress in the GLOBAL frame, Voigt xx yy zz xy yz zx (Pa), the mean over the
+//            element's integration points weighted by their volume (eight-point hexahedra: det J at
+//            the point; shells: the Gauss weights through the thickness, i.e. N / t, which is also
+//            the mid-surface value of the stress's linear part)
+//   [6, 12)  shells: the bottom surface (z = -t/2, opposite the normal e3 of shell.hpp) value of the
+//            stress's linear part through the thickness (its L2 projection on 1 and z: exact for
+//            elastic membrane + bending states, a smoothed value once layers yield); others: the mean
+//   [12, 18) shells: the top surface (z = +t/2) value; others: the mean
+//   [18]     the equivalent plastic strain (MATERIAL.ISOPLA), averaged like the stress; 0 otherwise
+// The stored stress is brought to the global frame per formulation: solids without
+// needs_stretch() keep it there (Jaumann, Hughes-Winget); with needs_stretch() (MOONEY_RIVLIN,
+// FOAM) it is the unrotated sigma^ of F = R U, so sigma = R sigma^ R^T with R recomputed from the
+// current nodes exactly as the kernel does; shells and membranes keep it in their co-rotational
+// frame (rebuilt from x); trusses store the axial stress (sigma n n^T, n the current axis).
+// Rigid and NULL parts: zeros. A degenerate shell frame: NaN. No allocation.
+constexpr int kStressValues = 19;
+void element_stress(const KernelContext& ctx, const double* x, const BlockState& state, double* out);
+
+// Von Mises equivalent stress of a Voigt tensor (xx yy zz xy yz zx): sqrt(3 J2).
+inline double von_mises(const double* s) {
+    const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
+    const double v = 0.5 * (a * a + b * b + c * c) + 3 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+    return v > 0 ? __builtin_sqrt(v) : 0.0;
+}
+
 }  // namespace occ::solver::fe

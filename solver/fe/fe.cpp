@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include <omp.h>
 
@@ -314,6 +316,18 @@ void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
         for (int k = 0; k < 3; ++k) w_pre += 0.5 * dt * w[k] * mi[k];
     }
     st.work_prescribed += w_pre;
+}
+
+void element_stress(const FeModel& fe, const std::vector<FunctionXY>& functions, const FeState& state, int block,
+                    std::span<double> out) {
+    const auto b = static_cast<std::size_t>(block);
+    if (block < 0 || b >= fe.blocks.size() || b >= state.blocks.size())
+        throw std::invalid_argument("element_stress: no block " + std::to_string(block));
+    const std::size_t need = static_cast<std::size_t>(kStressValues) * static_cast<std::size_t>(fe.blocks[b].count);
+    if (out.size() < need)
+        throw std::invalid_argument("element_stress: block " + std::to_string(block) + " needs " +
+                                    std::to_string(need) + " values, got " + std::to_string(out.size()));
+    element_stress(kernel_context(fe, functions, block), state.x.data(), state.blocks[b], out.data());
 }
 
 FeEnergies energies(const FeModel& fe, const FeState& st) {

@@ -15,6 +15,7 @@
 // the balance kinetic + internal - external - work_prescribed stays near zero.
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -117,5 +118,12 @@ inline double scaled_step(const ElementBlock& b, int element, double dt) {
 void apply_mass_scaling(FeModel& fe, const std::vector<FunctionXY>& functions);
 
 KernelContext kernel_context(const FeModel& fe, const std::vector<FunctionXY>& functions, int block);
+
+// Element stress of one block at the state's current geometry (OUTPUT_FE ELEMENT_STRESS=ON; what
+// the kStressValues doubles per element hold: elements.hpp element_stress). `out` holds at least
+// kStressValues x the block's element count doubles (std::invalid_argument otherwise). For
+// output times: no allocation, but a polar decomposition per point for stretch materials.
+void element_stress(const FeModel& fe, const std::vector<FunctionXY>& functions, const FeState& state, int block,
+                    std::span<double> out);
 
 }  // namespace occ::solver::fe

@@ -1,6 +1,6 @@
 #pragma once
 // The per-formulation kernels behind elements.hpp's dispatch (internal to solver/fe).
-// Each formulation file (solid8.cpp, shell.cpp, ...) defines its four functions.
+// Each formulation file (solid8.cpp, shell.cpp, ...) defines its five functions.
 #include "solver/fe/elements.hpp"
 
 namespace occ::solver::fe::kernels {
@@ -10,7 +10,8 @@ namespace occ::solver::fe::kernels {
     BatchResult forces_##name(const KernelContext& ctx, int begin, int end, const double* x, const double* v, \
                               double dt, BlockState& state);                                              \
     void time_steps_##name(const KernelContext& ctx, const double* x, BlockState& state);                 \
-    double volume_##name(const KernelContext& ctx, int element, const double* x);
+    double volume_##name(const KernelContext& ctx, int element, const double* x);                       \
+    void stress_##name(const KernelContext& ctx, const double* x, const BlockState& state, double* out);
 
 OCC_FE_KERNEL(truss)
 OCC_FE_KERNEL(membrane3)

@@ -868,6 +868,58 @@ bool shell_frame(const KernelContext& ctx, int element, const double* x, double 
     return true;
 }
 
+namespace {
+
+// Element stress of a shell or membrane block (elements.hpp element_stress): the layers'
+// co-rotational stresses s_k at the thickness points zeta_k (Gauss weights w_k, sum 2) give
+// the mean a = sum w_k s_k / 2 and the linear part b = 3/2 sum w_k zeta_k s_k (the L2
+// projection of s(zeta) on 1 and zeta over [-1, 1]); bottom = a - b, top = a + b. Each is
+// turned to the global frame, sigma = E^T s E with E's rows the frame e1 e2 e3 at x.
+void local_to_global(const double frame[3][3], const double* s, double* g) {
+    const double S[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
+    double T[3][3];   // T = S E
+    for (int a = 0; a < 3; ++a)
+        for (int j = 0; j < 3; ++j) T[a][j] = S[a][0] * frame[0][j] + S[a][1] * frame[1][j] + S[a][2] * frame[2][j];
+    auto G = [&](int i, int j) { return frame[0][i] * T[0][j] + frame[1][i] * T[1][j] + frame[2][i] * T[2][j]; };
+    g[0] = G(0, 0), g[1] = G(1, 1), g[2] = G(2, 2), g[3] = G(0, 1), g[4] = G(1, 2), g[5] = G(2, 0);
+}
+
+void surface_stress(const KernelContext& ctx, const double* x, const BlockState& st, double* out) {
+    const int np = st.points_per_element, hist = st.history_per_point;
+    const bool plastic = ctx.material.kind == MaterialKind::IsoPla && hist > 0;   // history[0]: eps_p
+    const ThicknessRule& rule = cached_rule(np);
+    for (int e = 0; e < ctx.block.count; ++e) {
+        double* o = out + static_cast<std::ptrdiff_t>(kStressValues) * e;
+        double frame[3][3];
+        if (!shell_frame(ctx, e, x, frame)) {
+            std::fill(o, o + kStressValues, std::numeric_limits<double>::quiet_NaN());
+            continue;
+        }
+        const double* s = st.stress.data() + 6 * static_cast<std::size_t>(e) * np;
+        const double* h = st.history.data() + static_cast<std::size_t>(e) * np * hist;
+        double a[6] = {0, 0, 0, 0, 0, 0}, b[6] = {0, 0, 0, 0, 0, 0}, ep = 0;
+        for (int k = 0; k < np; ++k) {
+            const double w = np == 1 ? 2.0 : rule.weight[k], z = np == 1 ? 0.0 : rule.zeta[k];
+            for (int c = 0; c < 6; ++c) {
+                a[c] += 0.5 * w * s[6 * k + c];
+                b[c] += 1.5 * w * z * s[6 * k + c];
+            }
+            if (plastic) ep += 0.5 * w * h[static_cast<std::size_t>(k) * hist];
+        }
+        double bottom[6], top[6];
+        for (int c = 0; c < 6; ++c) {
+            bottom[c] = a[c] - b[c];
+            top[c] = a[c] + b[c];
+        }
+        local_to_global(frame, a, o);
+        local_to_global(frame, bottom, o + 6);
+        local_to_global(frame, top, o + 12);
+        o[18] = ep;
+    }
+}
+
+}  // namespace
+
 void compute_rotational_inertia(FeModel& fe, const std::vector<FunctionXY>& functions) {
     bool any = false;
     for (const ElementBlock& b : fe.blocks)
@@ -911,6 +963,9 @@ void time_steps_shell4(const KernelContext& ctx, const double* x, BlockState& st
 double volume_shell4(const KernelContext& ctx, int element, const double* x) {
     return surface_volume<4>(ctx, element, x);
 }
+void stress_shell4(const KernelContext& ctx, const double* x, const BlockState& state, double* out) {
+    surface_stress(ctx, x, state, out);
+}
 
 // MEM4: element_state = membrane hourglass stresses (x, y) and the normal.
 void init_membrane4(const KernelContext& ctx, const double* x0, BlockState& state) {
@@ -925,6 +980,9 @@ void time_steps_membrane4(const KernelContext& ctx, const double* x, BlockState&
 }
 double volume_membrane4(const KernelContext& ctx, int element, const double* x) {
     return surface_volume<4>(ctx, element, x);
+}
+void stress_membrane4(const KernelContext& ctx, const double* x, const BlockState& state, double* out) {
+    surface_stress(ctx, x, state, out);
 }
 
 // SHELL3: element_state = the MITC3 rotational shear resultant and the normal.
@@ -941,6 +999,9 @@ void time_steps_shell3(const KernelContext& ctx, const double* x, BlockState& st
 double volume_shell3(const KernelContext& ctx, int element, const double* x) {
     return surface_volume<3>(ctx, element, x);
 }
+void stress_shell3(const KernelContext& ctx, const double* x, const BlockState& state, double* out) {
+    surface_stress(ctx, x, state, out);
+}
 
 // MEM3: element_state = the normal.
 void init_membrane3(const KernelContext& ctx, const double* x0, BlockState& state) {
@@ -955,6 +1016,9 @@ void time_steps_membrane3(const KernelContext& ctx, const double* x, BlockState&
 }
 double volume_membrane3(const KernelContext& ctx, int element, const double* x) {
     return surface_volume<3>(ctx, element, x);
+}
+void stress_membrane3(const KernelContext& ctx, const double* x, const BlockState& state, double* out) {
+    surface_stress(ctx, x, state, out);
 }
 
 }  // namespace kernels

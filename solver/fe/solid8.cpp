@@ -1110,6 +1110,107 @@ BatchResult forces_tet(const KernelContext& ctx, int begin, int end, const doubl
     return {};
 }
 
+// ---------------------------------------------------------------- element stress (output)
+// The global-frame stress of every element (elements.hpp element_stress): the stored stress, or
+// for needs_stretch() materials R sigma^ R^T with R the polar rotation the kernel used at this
+// geometry (the same F: one-point hexahedron from G0, eight-point F-bar per point, tetrahedron
+// from the edge matrices).
+void write_stress_record(const double* mean, double ep, double* out) {
+    for (int k = 0; k < 6; ++k) out[k] = out[6 + k] = out[12 + k] = mean[k];
+    out[18] = ep;
+}
+
+void stress_solid(const KernelContext& ctx, const double* x, const BlockState& st, double* out, Kind kind) {
+    const bool stretch = needs_stretch(ctx.material);
+    const int hist = st.history_per_point;
+    const bool plastic = ctx.material.kind == MaterialKind::IsoPla && hist > 0;   // history[0]: eps_p
+    const int np = st.points_per_element;
+    const int ess = st.element_state_size;
+    const double* x0 = ctx.fe.x0.data();
+    for (int el = 0; el < ctx.block.count; ++el) {
+        double* o = out + static_cast<std::ptrdiff_t>(kStressValues) * el;
+        const double* s = st.stress.data() + 6 * static_cast<std::ptrdiff_t>(np) * el;
+        const double* h = st.history.data() + static_cast<std::ptrdiff_t>(hist) * np * el;
+        double sig[6];
+        if (kind == Kind::Reduced) {
+            const std::int32_t* conn = ctx.block.nodes.data() + 8 * static_cast<std::ptrdiff_t>(el);
+            if (stretch) {
+                double ex[8][3], F[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0}, R[9], U[6];
+                to_modes(x, conn, ex);
+                const double* es = st.element_state.data() + static_cast<std::ptrdiff_t>(ess) * el;
+                for (int k = 0; k < 6; ++k)
+                    for (int i = 0; i < 3; ++i)
+                        for (int j = 0; j < 3; ++j) F[3 * i + j] += ex[kLin[k]][i] * es[kEsG0 + 3 * k + j];
+                polar(F, R, U);
+                to_rotated(R, s, sig);
+            } else {
+                for (int k = 0; k < 6; ++k) sig[k] = s[k];
+            }
+            write_stress_record(sig, plastic ? h[0] : 0.0, o);
+        } else if (kind == Kind::Tetra) {
+            const std::int32_t* conn = ctx.block.nodes.data() + 4 * static_cast<std::ptrdiff_t>(el);
+            if (stretch) {
+                double A[9], A0[9], A0i[9], F[9], R[9], U[6];
+                const double* p0 = x + 3 * static_cast<std::ptrdiff_t>(conn[0]);
+                const double* q0 = x0 + 3 * static_cast<std::ptrdiff_t>(conn[0]);
+                for (int k = 0; k < 3; ++k)
+                    for (int i = 0; i < 3; ++i) {
+                        A[3 * i + k] = x[3 * static_cast<std::ptrdiff_t>(conn[k + 1]) + i] - p0[i];
+                        A0[3 * i + k] = x0[3 * static_cast<std::ptrdiff_t>(conn[k + 1]) + i] - q0[i];
+                    }
+                inv3(A0, det3(A0), A0i);
+                matmul(A, A0i, F);
+                polar(F, R, U);
+                to_rotated(R, s, sig);
+            } else {
+                for (int k = 0; k < 6; ++k) sig[k] = s[k];
+            }
+            write_stress_record(sig, plastic ? h[0] : 0.0, o);
+        } else {
+            // Eight points, each weighted by det J (its share of the current volume).
+            const std::int32_t* conn = ctx.block.nodes.data() + 8 * static_cast<std::ptrdiff_t>(el);
+            double ex[8][3], g[8][3], ex0[8][3], g0[8][3];
+            to_modes(x, conn, ex);
+            const double V = hex_gradients(ex, g);
+            double V0 = 0;
+            if (stretch) {
+                to_modes(x0, conn, ex0);
+                V0 = hex_gradients(ex0, g0);
+            }
+            double mean[6] = {0, 0, 0, 0, 0, 0}, w[8], wsum = 0, ep = 0;
+            for (int p = 0; p < 8; ++p) {
+                double a, b, c, J[9];
+                gauss_point(p, &a, &b, &c);
+                jacobian_at(ex, a, b, c, J);
+                w[p] = det3(J);
+                wsum += w[p];
+            }
+            const bool weighted = wsum > 0 && std::isfinite(wsum);   // an inverted element: plain mean
+            for (int p = 0; p < 8; ++p) {
+                const double wp = weighted ? w[p] / wsum : 0.125;
+                const double* sp = s + 6 * p;
+                if (stretch) {
+                    double a, b, c, J[9], J0[9], J0i[9], F[9], R[9], U[6];
+                    gauss_point(p, &a, &b, &c);
+                    jacobian_at(ex, a, b, c, J);
+                    jacobian_at(ex0, a, b, c, J0);
+                    inv3(J0, det3(J0), J0i);
+                    matmul(J, J0i, F);
+                    const double scale = std::cbrt((V / V0) / det3(F));   // F-bar, as the kernel (R unchanged)
+                    for (double& f : F) f *= scale;
+                    polar(F, R, U);
+                    to_rotated(R, sp, sig);
+                } else {
+                    for (int k = 0; k < 6; ++k) sig[k] = sp[k];
+                }
+                for (int k = 0; k < 6; ++k) mean[k] += wp * sig[k];
+                if (plastic) ep += wp * h[static_cast<std::ptrdiff_t>(hist) * p];
+            }
+            write_stress_record(mean, ep, o);
+        }
+    }
+}
+
 double hex_volume(const KernelContext& ctx, int element, const double* x) {
     double em[8][3], g[8][3];
     to_modes(x, ctx.block.nodes.data() + 8 * static_cast<std::ptrdiff_t>(element), em);
@@ -1132,6 +1233,9 @@ void time_steps_solid8_reduced(const KernelContext& ctx, const double* x, BlockS
 double volume_solid8_reduced(const KernelContext& ctx, int element, const double* x) {
     return hex_volume(ctx, element, x);
 }
+void stress_solid8_reduced(const KernelContext& ctx, const double* x, const BlockState& state, double* out) {
+    stress_solid(ctx, x, state, out, Kind::Reduced);
+}
 
 void init_solid8_full(const KernelContext& ctx, const double* x0, BlockState& state) {
     init_common(ctx, x0, state, Kind::Full);
@@ -1145,6 +1249,9 @@ void time_steps_solid8_full(const KernelContext& ctx, const double* x, BlockStat
 }
 double volume_solid8_full(const KernelContext& ctx, int element, const double* x) {
     return hex_volume(ctx, element, x);
+}
+void stress_solid8_full(const KernelContext& ctx, const double* x, const BlockState& state, double* out) {
+    stress_solid(ctx, x, state, out, Kind::Full);
 }
 
 void init_tetra4(const KernelContext& ctx, const double* x0, BlockState& state) {
@@ -1161,6 +1268,9 @@ double volume_tetra4(const KernelContext& ctx, int element, const double* x) {
     double V = 0;
     characteristic_length(Kind::Tetra, ctx.block.nodes.data() + 4 * static_cast<std::ptrdiff_t>(element), x, &V);
     return V;
+}
+void stress_tetra4(const KernelContext& ctx, const double* x, const BlockState& state, double* out) {
+    stress_solid(ctx, x, state, out, Kind::Tetra);
 }
 
 }  // namespace occ::solver::fe::kernels

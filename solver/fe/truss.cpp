@@ -144,4 +144,21 @@ double volume_truss(const KernelContext& ctx, int element, const double* x) {
     return std::isfinite(L) ? L * ctx.property.area : 0;
 }
 
+// The axial stress s as the global tensor s n n^T (n the current axis); ISOPLA: its plastic strain.
+void stress_truss(const KernelContext& ctx, const double* x, const BlockState& st, double* out) {
+    const int hist = st.history_per_point;
+    const bool plastic = ctx.material.kind == MaterialKind::IsoPla && hist > 0;
+    for (int e = 0; e < ctx.block.count; ++e) {
+        double* o = out + static_cast<std::ptrdiff_t>(kStressValues) * e;
+        double n[3];
+        length(x + 3 * ctx.block.nodes[2 * static_cast<std::size_t>(e)],
+               x + 3 * ctx.block.nodes[2 * static_cast<std::size_t>(e) + 1], n);
+        const double s = st.stress[6 * static_cast<std::size_t>(e)];
+        const double g[6] = {s * n[0] * n[0], s * n[1] * n[1], s * n[2] * n[2],
+                             s * n[0] * n[1], s * n[1] * n[2], s * n[2] * n[0]};
+        for (int k = 0; k < 6; ++k) o[k] = o[6 + k] = o[12 + k] = g[k];
+        o[18] = plastic ? st.history[static_cast<std::size_t>(e) * hist] : 0.0;
+    }
+}
+
 }  // namespace occ::solver::fe::kernels

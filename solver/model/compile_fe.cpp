@@ -111,13 +111,38 @@ public:
             o.loc = r->loc;
             if (o.name == "time") ix_.fail(*r, "NAME", "\"time\" is reserved for the time axis of /time_history");
             const int mi = fe_model_index_.at(ix_.ref(*r, "FE_MODEL"));
+            // ALL (the default) resolves to every PART of the deck: it means the FE model's own.
+            bool all = r->find("PART_LIST") == nullptr;
+            if (!all)
+                for (const std::string& tok : parser::split_ws(*r->find("PART_LIST"))) all = all || tok == "ALL";
+            o.element_stress = ix_.str(*r, "ELEMENT_STRESS") == "ON";
             for (const Record* p : ix_.refs(*r, "PART_LIST")) {
                 const int pi = part_index(*p);
-                if (pi < 0 || fe_.parts[static_cast<size_t>(pi)].fe_model != mi)
+                if (pi < 0 || fe_.parts[static_cast<size_t>(pi)].fe_model != mi) {
+                    if (all) continue;
                     ix_.fail(*r, "PART_LIST", "PART \"" + p->name() + "\" is not in FE_MODEL \"" +
                                                   leaf(fe_.models[static_cast<size_t>(mi)].name) + "\"");
+                }
                 o.parts.push_back(pi);
+                if (!o.element_stress) continue;
+                const fe::Part& part = fe_.parts[static_cast<size_t>(pi)];
+                if (part.rigid) {
+                    // No stress is computed for it (it moves with its support): nothing to write.
+                    if (all) continue;
+                    const bool null = fe_.materials[static_cast<size_t>(part.material)].kind == fe::MaterialKind::Null;
+                    ix_.fail(*r, "PART_LIST",
+                             "PART \"" + p->name() + "\" " +
+                                 (null ? "has MATERIAL.NULL" : "is rigid (MATERIAL.ISOLIN RIGID=ON)") +
+                                 ": it carries no stress, so ELEMENT_STRESS=ON has nothing to write for it; leave it "
+                                 "out of PART_LIST (or give it its own OUTPUT_FE with ELEMENT_STRESS=OFF)");
+                }
+                for (int b = 0; b < static_cast<int>(fe_.blocks.size()); ++b)
+                    if (fe_.blocks[static_cast<size_t>(b)].part == pi) o.stress_blocks.push_back(b);
             }
+            std::sort(o.stress_blocks.begin(), o.stress_blocks.end());
+            if (o.element_stress && o.stress_blocks.empty())
+                m_.warnings.push_back(parser::error_prefix(ix_.deck(), *r, "ELEMENT_STRESS") +
+                                      "writes nothing: every listed part is rigid or has MATERIAL.NULL");
             m_.fe_outputs.push_back(std::move(o));
         }
         for (const Record* s : ix_.children(root, "SYSTEM.MODEL"))

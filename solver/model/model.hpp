@@ -220,9 +220,12 @@ struct InjurySpec {
     parser::SourceLoc loc;
 };
 
-struct FeOutput {                 // OUTPUT_FE: part energies
+struct FeOutput {                 // OUTPUT_FE: part energies, element stress on request
     std::string name;
     std::vector<int> parts;          // indices into Model::fe.parts
+    bool element_stress = false;     // ELEMENT_STRESS=ON: /fe/<name>/<type> at the kinematics frames
+    std::vector<int> stress_blocks;  // indices into Model::fe.blocks whose elements it writes (the
+                                     // listed parts' blocks, rigid and NULL parts left out)
     parser::SourceLoc loc;
 };
 

@@ -177,7 +177,16 @@ std::string model_summary(const Model& m) {
         for (const auto& b : m.body_outputs) o << "  " << b.name << "  (OUTPUT_BODY on " << body_name(b.body) << ")\n";
         for (const auto& b : m.body_rel_outputs)
             o << "  " << b.name << "  (OUTPUT_BODY_REL of " << body_name(b.body[1]) << " relative to " << body_name(b.body[0]) << ")\n";
-        for (const auto& f : m.fe_outputs) o << "  " << f.name << "  (OUTPUT_FE, " << f.parts.size() << " parts)\n";
+        for (const auto& f : m.fe_outputs) {
+            o << "  " << f.name << "  (OUTPUT_FE, " << f.parts.size() << " parts: energies";
+            if (f.element_stress && f.stress_blocks.empty()) o << "; ELEMENT_STRESS=ON writes nothing: its parts are rigid or NULL";
+            else if (f.element_stress) {
+                std::size_t n = 0;
+                for (int b : f.stress_blocks) n += static_cast<std::size_t>(m.fe.blocks[static_cast<std::size_t>(b)].count);
+                o << "; element stress of " << n << " elements at every TIME_STEP_ANI frame, /fe/" << f.name;
+            }
+            o << ")\n";
+        }
         for (const auto& j : m.joint_outputs) o << "  " << j.name << "  (OUTPUT_JOINT_DOF of " << m.joints[j.joint].name << ")\n";
         for (const auto& co : m.constraint_outputs)
             o << "  " << co.name << "  (OUTPUT_JOINT_CONSTRAINT of " << m.joints[co.joint].name << ", on the "

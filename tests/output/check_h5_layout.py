@@ -14,7 +14,8 @@ swmr=True (what HDF5 intends for it) and a note says so. A file whose status is
 After a crash a data set may hold more rows than its time vector (the time vector is
 the commit mark: its length counts the complete rows); for status "running" the
 checks accept rows >= the time vector's length, otherwise they require equality.
-An .xdmf file beside the .h5 is checked too: one frame per /kinematics/time entry, and
+/fe/<OUTPUT>/<type>/* (OUTPUT_FE ELEMENT_STRESS=ON) must have one row per /kinematics/time
+entry and one element per /mesh/<type> element. An .xdmf file beside the .h5 is checked too: one frame per /kinematics/time entry, and
 every HDF5 dataset it names must exist with the dimensions (or the XDMF 3 subset
 "file:/path|start:stride:count:dataspace") it states.
 """
@@ -252,6 +253,38 @@ class Checker:
                     self.error(f"{e.name}: {e.shape[0]} ids for {ne} elements")
         return m
 
+    def check_fe(self, f, m):
+        """/fe/<OUTPUT>/<type>/<field>: [m, n_elements] or [m, n_elements, k] per /mesh/<type>."""
+        if "fe" not in f:
+            return
+        for out_name, out in f["fe"].items():
+            if not isinstance(out, h5py.Group):
+                self.error(f"{out.name}: expected a group per OUTPUT_FE, found a dataset")
+                continue
+            self.string_attr(out, "time")
+            self.string_attr(out, "parts")
+            for type_name, g in out.items():
+                if not isinstance(g, h5py.Group) or type_name not in ELEMENT_NODES:
+                    self.error(f"{g.name}: expected a group named after an element type ({' '.join(ELEMENT_NODES)})")
+                    continue
+                conn = f.get(f"mesh/{type_name}/connectivity")
+                if conn is None:
+                    self.error(f"{g.name}: there is no /mesh/{type_name}")
+                    continue
+                ne = conn.shape[0]
+                for name, d in g.items():
+                    if not isinstance(d, h5py.Dataset) or d.dtype != np.float64 or len(d.shape) not in (2, 3):
+                        self.error(f"{g.name}/{name}: expected a float64 dataset [frames, elements(, k)]")
+                        continue
+                    self.rows_match(d, m, "/kinematics/time")
+                    if d.shape[1] != ne:
+                        self.error(f"{d.name}: {d.shape[1]} elements, /mesh/{type_name} has {ne}")
+                    self.string_attr(d, "unit")
+                    if len(d.shape) == 3:
+                        comps = self.string_attr(d, "components")
+                        if comps is not None and len(comps.split()) != d.shape[2]:
+                            self.error(f"{d.name}@components: '{comps}' names {len(comps.split())}, dataset has {d.shape[2]}")
+
     def check_xdmf(self, f, m):
         xdmf = os.path.splitext(self.path)[0] + ".xdmf"
         if not os.path.exists(xdmf):
@@ -305,7 +338,7 @@ class Checker:
                 self.error(f"{xdmf}: DataItem '{text}': subset outside the dataset {shape}")
             if int(np.prod(count)) != int(np.prod(dims)):
                 self.error(f"{xdmf}: DataItem '{text}': {int(np.prod(count))} values selected, Dimensions {dims}")
-            if obj == "/kinematics/node_coordinates" and start[0] >= m:
+            if (obj == "/kinematics/node_coordinates" or obj.startswith("/fe/")) and start[0] >= m:
                 self.error(f"{xdmf}: DataItem '{text}': frame {start[0]} beyond /kinematics/time's {m} entries")
 
     def run(self, min_samples, want_status, swmr_only):
@@ -333,6 +366,7 @@ class Checker:
             self.check_energy(f)
             m = self.check_kinematics_and_mesh(f)
             if m is not None:
+                self.check_fe(f, m)
                 self.check_xdmf(f, m)
             if min_samples is not None and n < min_samples:
                 self.error(f"/time_history/time: {n} samples, fewer than --min-samples {min_samples}")

@@ -156,9 +156,11 @@ struct Sampler {
             }
             for (std::size_t n = 0; n < nodes.size() / 3; ++n)
                 for (std::size_t c = 0; c < 3; ++c) nodes[3 * n + c] = node_value(frame, n, c);
-            w.append_kinematics(t_of(i), pos, quat, nodes);
+            for (std::size_t k = 0; k < fields.size(); ++k) fields[k] = double(frame) * 100 + double(k);
+            w.append_kinematics(t_of(i), pos, quat, nodes, fields);
         }
     }
+    std::vector<double> fields;   // kinematics fields, when the test declares some
 };
 
 // Checks what a reader sees of samples [0, n): exact values in every stream.
@@ -755,6 +757,83 @@ TEST(Xdmf, DescribesEveryFrameAndReferencesTheH5) {
     const std::string y = read_text(dir / "one.xdmf");
     EXPECT_EQ(y.find("CollectionType=\"Spatial\""), std::string::npos);
     EXPECT_EQ(check_layout(one), 0);
+}
+
+// Fields sampled with the kinematics (OUTPUT_FE ELEMENT_STRESS=ON writes /fe/<OUTPUT>/<type>/*):
+// their rows land in [frames, elements(, k)] datasets, flushed with the kinematics (their time
+// vector is /kinematics/time), and the .xdmf gives each as cell data of its type's grid.
+TEST(Xdmf, KinematicsFieldsAreCellAttributesOfEveryFrame) {
+    const TestDir td;
+    const std::string file = (td.path / "fields.h5").string();
+    {
+        Model m;
+        RunWriter w(file, RunInfo{});
+        m.declare(w);
+        EXPECT_EQ(w.add_kinematics_field("/fe/S/hex8/stress", 2, 6, "Pa", {{"components", "XX YY ZZ XY YZ ZX"}}), 0u);
+        EXPECT_EQ(w.add_kinematics_field("/fe/S/hex8/von_mises", 2, 0, "Pa"), 12u);
+        EXPECT_EQ(w.add_kinematics_field("/fe/S/quad4/von_mises", 2, 0, "Pa"), 14u);
+        w.set_group_attribute("/fe/S", "time", "/kinematics/time");
+        w.set_group_attribute("/fe/S", "parts", "rib_foam skin");
+        EXPECT_THROW(w.add_kinematics_field("/kinematics/x", 2, 0, "m"), std::invalid_argument);
+        EXPECT_THROW(w.add_kinematics_field("/fe/S/hex8/stress", 2, 6, "Pa"), occ::UserError);
+        EXPECT_EQ(w.kinematics_field_values(), 16u);
+        Sampler s(w, m);
+        s.fields.assign(16, 0.0);
+        for (std::size_t i = 0; i < 31; ++i) s.append(w, i);   // frames 0..3, fields frame * 100 + k
+        EXPECT_THROW(w.append_kinematics(t_of(40), s.pos, s.quat, s.nodes, std::vector<double>(3)),
+                     std::invalid_argument);
+        w.complete();
+    }
+    EXPECT_EQ(check_layout(file), 0);
+    RunFile f(file);
+    const auto vm = f.read_doubles("/fe/S/quad4/von_mises");
+    ASSERT_EQ(vm.size(), 8u);
+    EXPECT_EQ(vm[7], 315.0);   // frame 3, field value 15
+    EXPECT_EQ(f.shape("/fe/S/hex8/stress"), (std::vector<std::size_t>{4, 2, 6}));
+    EXPECT_EQ(f.shape("/fe/S/quad4/von_mises"), (std::vector<std::size_t>{4, 2}));
+    const auto members = f.members("/fe/S");
+    ASSERT_EQ(members.size(), 2u);
+    EXPECT_EQ(members[0].name, "hex8");
+    EXPECT_FALSE(members[0].dataset);
+    const std::string x = read_text(td.path / "fields.xdmf");
+    EXPECT_NE(x.find("<Attribute Name=\"S/stress\" AttributeType=\"Matrix\" Center=\"Cell\">"), std::string::npos) << x;
+    EXPECT_NE(x.find(">fields.h5:/fe/S/hex8/stress|3 0 0:1 1 1:1 2 6:4 2 6<"), std::string::npos) << x;
+    EXPECT_NE(x.find(">fields.h5:/fe/S/quad4/von_mises|2 0:1 1:1 2:4 2<"), std::string::npos) << x;
+}
+
+// The values of the fields, frame by frame, through append_kinematics.
+TEST(RunWriter, KinematicsFieldsRoundTrip) {
+    const TestDir td;
+    const std::string file = (td.path / "f.h5").string();
+    {
+        RunWriter w(file, RunInfo{});
+        Mesh mesh;
+        mesh.node_ids = {1, 2};
+        mesh.part_names = {"p"};
+        mesh.blocks = {ElementBlock{"bar2", {0, 1}, {0}, {7}}};
+        w.declare_kinematics({}, 2);
+        w.set_mesh(mesh);
+        w.add_kinematics_field("/fe/T/bar2/stress", 1, 6, "Pa", {{"components", "XX YY ZZ XY YZ ZX"}});
+        w.add_kinematics_field("/fe/T/bar2/von_mises", 1, 0, "Pa");
+        w.set_group_attribute("/fe/T", "time", "/kinematics/time");
+        w.set_group_attribute("/fe/T", "parts", "p");
+        for (std::size_t i = 0; i < 2000; ++i) {   // more frames than one buffer holds
+            const double nodes[6] = {0, 0, 0, 1, 0, 0};
+            std::vector<double> fields(7);
+            for (std::size_t k = 0; k < 7; ++k) fields[k] = double(i) + 0.125 * double(k);
+            w.append_kinematics(double(i), {}, {}, nodes, fields);
+        }
+        w.complete();
+    }
+    RunFile f(file);
+    const auto s = f.read_doubles("/fe/T/bar2/stress"), vm = f.read_doubles("/fe/T/bar2/von_mises");
+    ASSERT_EQ(s.size(), 2000u * 6);
+    ASSERT_EQ(vm.size(), 2000u);
+    for (std::size_t i = 0; i < 2000; ++i) {
+        for (std::size_t k = 0; k < 6; ++k) ASSERT_EQ(s[6 * i + k], double(i) + 0.125 * double(k)) << i;
+        ASSERT_EQ(vm[i], double(i) + 0.75) << i;
+    }
+    EXPECT_EQ(check_layout(file), 0);
 }
 
 // ParaView itself, where it is installed (Debian package paraview): its Xdmf3 reader

@@ -132,6 +132,7 @@ const std::vector<Case> kCases = {
     {"fe_foam_curve_not_monotone.xml", nullptr, 35, {"MATERIAL.FOAM", "LOAD_FUNC", "must not decrease", "(-0.5, -100000) to (-0.2, -150000)"}},
     {"fe_node_supported_twice.xml", nullptr, 29, {"SUPPORT \"Pad2_sup\": node 4 is already supported", "fe_node_supported_twice.xml:28", "one body"}},
     {"fe_shell_with_mooney_rivlin.xml", nullptr, 26, {"(SHELL4)", "has no plane-stress (shell, membrane) kernel"}},
+    {"fe_element_stress_null_part.xml", nullptr, 31, {"OUTPUT_FE \"Skin_stress\"", "PART_LIST", "PART \"Skin_prt\" has MATERIAL.NULL", "ELEMENT_STRESS=ON has nothing to write", "leave it out of PART_LIST"}},
     // Numbers and expressions
     {"bad_number.xml", nullptr, 5, {"BODY.RIGID \"Arm_bod\": MASS=\"1,5\"", "unexpected ','"}},
     {"bad_expression.xml", nullptr, 6, {"MASS=\"#M*(1+0.5\"", "missing ')'"}},

@@ -276,6 +276,44 @@ TEST(FeCoupling, RunWritesMeshNodesAndBalancedEnergy) {
     EXPECT_EQ(f.mesh_blocks()[0].n_elements, static_cast<std::size_t>(b.nx * b.ny * b.nz));
 }
 
+// OUTPUT_FE in a deck with two FE models: PART_LIST="ALL" (the default) resolves to every PART
+// of the deck and means the named FE model's own parts; ELEMENT_STRESS="ON" writes those parts'
+// rows of /fe/<NAME>/hex8 (row for row /mesh/hex8) at every kinematics frame, and the other
+// model's rows stay NaN.
+TEST(FeCoupling, OutputFeAllIsTheFeModelsPartsAndWritesTheirStress) {
+    Bar b;
+    b.nx = 2;
+    std::string text = bar_deck(b, 1.0, 2e-5, 0.002);
+    std::string second = text.substr(text.find("    <FE_MODEL"), text.find("    </FE_MODEL>") - text.find("    <FE_MODEL"));
+    second.replace(second.find("NAME=\"Bar\""), 10, "NAME=\"Bar2\"");
+    second.replace(second.find("ID=\"1\" NAME=\"Bar2\""), 6, "ID=\"2\"");
+    text.insert(text.find("  </SYSTEM.MODEL>"), second + "    </FE_MODEL>\n");
+    text.insert(text.find("</MADYMO>"), "  <OUTPUT_FE NAME=\"Bar_stress\" FE_MODEL=\"/Sys/Bar\" ELEMENT_STRESS=\"ON\"/>\n");
+    TempDeck d(text);
+    const Model m = compile_file(d.path);
+    ASSERT_EQ(m.fe.models.size(), 2u);
+    ASSERT_EQ(m.fe_outputs.size(), 1u);
+    ASSERT_EQ(m.fe_outputs[0].parts.size(), 1u);
+    EXPECT_EQ(m.fe.parts[static_cast<std::size_t>(m.fe_outputs[0].parts[0])].fe_model, 0);
+    EXPECT_EQ(m.fe_outputs[0].stress_blocks, std::vector<int>{0});
+    EXPECT_NE(model_summary(m).find("element stress of 2 elements"), std::string::npos) << model_summary(m);
+    const std::string out = (fs::path(d.dir) / "run.h5").string();
+    {
+        occ::output::RunWriter w(out, occ::output::RunInfo{d.path, "0"});
+        const RunResult res = simulate(m, w, RunOptions{});
+        ASSERT_TRUE(res.completed) << res.message;
+    }
+    occ::output::RunFile f(out);
+    const std::size_t frames = f.kinematics_time().size();
+    ASSERT_GT(frames, 1u);
+    EXPECT_EQ(f.shape("/fe/Bar_stress/hex8/stress"), (std::vector<std::size_t>{frames, 4, 6}));
+    const auto vm = f.read_doubles("/fe/Bar_stress/hex8/von_mises");
+    ASSERT_EQ(vm.size(), frames * 4);
+    EXPECT_GT(vm[4 * (frames - 1)], 0.0);             // the moving bar is stressed
+    EXPECT_TRUE(std::isnan(vm[4 * (frames - 1) + 2]));   // FE model Bar2 is not listed
+    EXPECT_FALSE(f.exists("/fe/Bar_stress/hex8/plastic_strain"));
+}
+
 // Selective mass scaling (MIN_STEP): dt ~ sqrt(density), so an element at half the minimum
 // needs four times its mass; the scaled model's stable step is MIN_STEP / REDUCTION_FACTOR
 // (exact for a uniform mesh, where every element is scaled alike), and the added mass is
