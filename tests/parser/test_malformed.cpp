@@ -136,6 +136,7 @@ const std::vector<Case> kCases = {
     {"fe_rigid_element_no_mass.xml", nullptr, 25, {"RIGID_ELEMENT \"Ghost_rig\": its 8 nodes have no mass", "needs mass"}},
     {"fe_rigid_element_on_a_line.xml", nullptr, 21, {"RIGID_ELEMENT \"Rod_rig\": its nodes with mass lie on one line", "inertia about every axis"}},
     {"fe_rigid_element_unknown_group.xml", nullptr, 21, {"RIGID_ELEMENT \"Rod_rig\": GROUP_LIST=\"Rod_gpr\"", "no such group", "(did you mean \"Rod_grp\"?)"}},
+    {"fe_element_stress_null_part.xml", nullptr, 31, {"OUTPUT_FE \"Skin_stress\"", "PART_LIST", "PART \"Skin_prt\" has MATERIAL.NULL", "ELEMENT_STRESS=ON has nothing to write", "leave it out of PART_LIST"}},
     // Numbers and expressions
     {"bad_number.xml", nullptr, 5, {"BODY.RIGID \"Arm_bod\": MASS=\"1,5\"", "unexpected ','"}},
     {"bad_expression.xml", nullptr, 6, {"MASS=\"#M*(1+0.5\"", "missing ')'"}},
