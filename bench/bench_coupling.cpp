@@ -34,10 +34,6 @@ Model hybrid_model(int nx) {
     mat.nu = 0.45;
     mat.density = 1100;
     m.fe = fe::single_block_model(mesh.x, mesh.hexa, fe::Formulation::Solid8Reduced, mat, fe::Property{});
-    // 0.8: at the default 0.9 the one-point hexahedra of this nu = 0.45 rubber go unstable
-    // (their hourglass stiffness, scaled with the P-wave modulus, is not in the step estimate:
-    // noted on issue 4).
-    m.fe.models[0].reduction_factor = 0.8;
     fe::Support s;
     s.body = 0;
     m.fe.node_supported.assign(static_cast<std::size_t>(m.fe.node_count()), 0);

@@ -135,9 +135,9 @@ std::array<double, 2> mr_principal(double A, double B, double nu, double l1, dou
 // ramp makes the bar non-uniform by about alpha rho L^2 eps' / (8 sigma) = pi^2 / (4 omega_1 T),
 // and the path-dependent parts (hypoelastic rate form, incremental hourglass forces) keep at most
 // a fraction eps = 0.05 of it once the load is held: tolerance 0.05 pi^2 / (4 omega_1 T) = 1.2e-4
-// on every component of every element. (Applied suddenly the residue is 5e-5..6e-4; at 0.8 of the
-// reported stable step this one-element-thick bar's undamped step diverges within 40 steps, at
-// 0.7 it does not: the step here is 0.5 of it. See theory-fe.md section 9.)
+// on every component of every element. (Applied suddenly the residue is 5e-5..6e-4.) The step is
+// the default 0.9 of the reported one: before the step became a frequency bound (theory-fe.md
+// section 9) this one-element-thick bar, all of whose nodes lie on edges, diverged at 0.8.
 struct BarCase {
     Formulation f;
     bool rubber;
@@ -171,7 +171,7 @@ TEST_P(ElementStressBar, UniaxialStressIsForceOverCurrentArea) {
     };
     const double omega1 = kPi * std::sqrt(mat.E / mat.density) / L;
     st.mass_damping = {2 * omega1};
-    const double dt = 0.5 * st.dt_stable, ramp = 1000 / omega1, T = ramp + 40 / omega1;
+    const double dt = 0.9 * st.dt_stable, ramp = 1000 / omega1, T = ramp + 40 / omega1;
     const int steps = static_cast<int>(std::ceil(T / dt));
     for (int s = 0; s < steps; ++s) {
         load(std::min(1.0, (s + 1) * dt / ramp));
