@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "fe/solid_util.hpp"
 #include "solver/fe/fe.hpp"
 
 namespace occ_test {
@@ -20,11 +21,8 @@ inline double highest_frequency(const occ::solver::fe::FeModel& m, int iteration
     const std::size_t dofs = rot ? 6 : 3;
     auto mass = [&](std::size_t k) { return k % dofs < 3 ? m.mass[k / dofs] : m.rot_inertia[k / dofs]; };
     std::vector<double> u(dofs * n), y(dofs * n);
-    std::uint64_t s = 0x9E3779B97F4A7C15ull;
-    for (double& a : u) {
-        s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-        a = static_cast<double>(s >> 11) / static_cast<double>(1ull << 52) - 1.0;
-    }
+    solid::Rng rng;
+    for (double& a : u) a = rng();
     for (std::size_t k = 0; k < u.size(); ++k)
         if (!(mass(k) > 0)) u[k] = 0;   // nodes without shells have no rotational inertia
     const double eps = 1e-8, h = 1e-7;

@@ -14,8 +14,10 @@
 #include <vector>
 
 #include "fe/shell_mesh.hpp"
+#include "fe/solid_util.hpp"
 #include "solver/fe/elements.hpp"
 #include "solver/fe/fe.hpp"
+#include "fe/solid_util.hpp"
 #include "solver/fe/material.hpp"
 #include "solver/fe/mesh_tools.hpp"
 #include "support/verification.hpp"
@@ -29,38 +31,11 @@ using Vec3 = Eigen::Vector3d;
 using fe::Formulation;
 
 const std::vector<FunctionXY> kNoFunctions;
+using occ_test::solid::isolin;
+using occ_test::solid::mooney_rivlin;
+using occ_test::solid::Rng;
 constexpr double kPi = 3.14159265358979323846;
 
-struct Rng {   // deterministic numbers in [-1, 1]
-    std::uint64_t s = 0x9E3779B97F4A7C15ull;
-    double operator()() {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        return static_cast<double>(s >> 11) / static_cast<double>(1ull << 52) - 1.0;
-    }
-};
-
-fe::Material isolin(double E, double nu, double rho) {
-    fe::Material m;
-    m.name = "/test/isolin";
-    m.kind = fe::MaterialKind::IsoLin;
-    m.density = rho;
-    m.E = E;
-    m.nu = nu;
-    return m;
-}
-fe::Material mooney_rivlin(double A, double B, double nu, double rho) {
-    fe::Material m;
-    m.name = "/test/mooney_rivlin";
-    m.kind = fe::MaterialKind::MooneyRivlin;
-    m.density = rho;
-    m.mr_a = A;
-    m.mr_b = B;
-    m.nu = nu;
-    m.E = 4 * (A + B) * (1 + nu);
-    return m;
-}
 // Foam curve of thesis figure B.3's shape: nominal stress (Pa) against log strain.
 FunctionXY foam_curve() { return {"foam", {-2.0, -1.2, -0.6, -0.05, 0.0}, {-16e6, -1.0e6, -0.2e6, -0.1e6, 0.0}}; }
 fe::Material foam() {

@@ -24,6 +24,7 @@
 #include "solver/fe/fe.hpp"
 #include "solver/fe/material.hpp"
 #include "fe/power_iteration.hpp"
+#include "fe/solid_util.hpp"
 #include "solver/fe/mesh_tools.hpp"
 #include "support/verification.hpp"
 
@@ -35,28 +36,11 @@ using Vec3 = Eigen::Vector3d;
 namespace {
 
 const std::vector<FunctionXY> kNoFunctions;
+using occ_test::solid::isolin;
+using occ_test::solid::mooney_rivlin;
+using occ_test::solid::Rng;
 constexpr double kPi = 3.14159265358979323846;
 
-// Deterministic uniform numbers in [-1, 1] (the tests must not depend on a library's RNG).
-struct Rng {
-    std::uint64_t s = 0x9E3779B97F4A7C15ull;
-    double operator()() {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        return static_cast<double>(s >> 11) / static_cast<double>(1ull << 52) - 1.0;
-    }
-};
-
-fe::Material isolin(double E, double nu, double rho) {
-    fe::Material m;
-    m.name = "/test/isolin";
-    m.kind = fe::MaterialKind::IsoLin;
-    m.density = rho;
-    m.E = E;
-    m.nu = nu;
-    return m;
-}
 
 fe::Property solid_property(bool full, double hourglass = 0.1) {
     fe::Property p;
@@ -772,17 +756,6 @@ TEST(Solid8, CantileverLargeDeflectionAgainstCalculix) {
 // selective-reduced hexahedron (stretch path: F-bar, polar decomposition, U to the material).
 namespace {
 
-fe::Material mooney_rivlin(double A, double B, double nu, double rho) {
-    fe::Material m;
-    m.name = "/test/mooney_rivlin";
-    m.kind = fe::MaterialKind::MooneyRivlin;
-    m.density = rho;
-    m.mr_a = A;
-    m.mr_b = B;
-    m.nu = nu;
-    m.E = 4 * (A + B) * (1 + nu);
-    return m;
-}
 
 // Principal Cauchy stresses of W = A (I1 - 3) + B (I2 - 3) + C (I3^-2 - 1) + D (I3 - 1)^2
 // (thesis eq. B.23-B.28) for F = diag(l1, l2, l2): sigma_i = 2 / J [(W1 + I1 W2) l_i^2 - W2 l_i^4
@@ -989,6 +962,18 @@ TEST(Solid8, ReportedStableStepIsStable) {
 // hexahedron, so the test also shows the bound is not loose there.
 namespace {
 
+struct NamedMaterial {
+    const char* name;
+    fe::Material m;
+};
+// The step tests' materials: rising Poisson ratio (the free corners' uniform expansion) and rubber.
+std::vector<NamedMaterial> step_test_materials() {
+    return {{"NU 0.30", isolin(1e7, 0.30, 1000)},
+            {"NU 0.45", isolin(1e7, 0.45, 1000)},
+            {"NU 0.49", isolin(1e7, 0.49, 1000)},
+            {"MOONEY_RIVLIN NU 0.49", mooney_rivlin(3e5, 1.5e5, 0.49, 1068)}};
+}
+
 struct BoundCase {
     const char* name;
     int n;          // elements per side
@@ -1000,18 +985,11 @@ struct BoundCase {
 TEST(Solid8, StepBoundHoldsForTheMeshsHighestFrequency) {
     const BoundCase cases[] = {{"lone cube", 1, 0.0}, {"lone distorted", 1, 0.3}, {"3x3x3 block", 3, 0.0},
                                {"distorted 3x3x3", 3, 0.2}};
-    struct Mat {
-        const char* name;
-        fe::Material m;
-    };
-    const Mat mats[] = {{"NU 0.30", isolin(1e7, 0.30, 1000)},
-                        {"NU 0.45", isolin(1e7, 0.45, 1000)},
-                        {"NU 0.49", isolin(1e7, 0.49, 1000)},
-                        {"MOONEY_RIVLIN NU 0.49", mooney_rivlin(3e5, 1.5e5, 0.49, 1068)}};
+    const std::vector<NamedMaterial> mats = step_test_materials();
     double worst = 0, lone_min = 1;
     for (fe::Formulation f : {fe::Formulation::Solid8Reduced, fe::Formulation::Solid8Full, fe::Formulation::Tetra4})
         for (const BoundCase& c : cases)
-            for (const Mat& mat : mats) {
+            for (const NamedMaterial& mat : mats) {
                 Rng rng;
                 fe::BoxMesh m = fe::box_mesh(c.n, c.n, c.n, {1.0, 1.0, 1.0});
                 for (double& x : m.x) x += c.amp * rng() / c.n;
@@ -1045,17 +1023,10 @@ TEST(Solid8, StepBoundHoldsForTheMeshsHighestFrequency) {
 // REDUCTION_FACTOR 0.9 up to NU = 0.49 and for Mooney-Rivlin rubber (energy bound as in
 // ReportedStableStepIsStable: an unstable mode grows by orders of magnitude within 5000 steps).
 TEST(Solid8, FreeBlockWithRandomVelocitiesIsStableAtReductionFactor09) {
-    struct Mat {
-        const char* name;
-        fe::Material m;
-    };
-    const Mat mats[] = {{"NU 0.30", isolin(1e7, 0.30, 1000)},
-                        {"NU 0.45", isolin(1e7, 0.45, 1000)},
-                        {"NU 0.49", isolin(1e7, 0.49, 1000)},
-                        {"MOONEY_RIVLIN NU 0.49", mooney_rivlin(3e5, 1.5e5, 0.49, 1068)}};
+    const std::vector<NamedMaterial> mats = step_test_materials();
     double worst = 0;
     for (fe::Formulation f : {fe::Formulation::Solid8Reduced, fe::Formulation::Solid8Full, fe::Formulation::Tetra4})
-        for (const Mat& mat : mats) {
+        for (const NamedMaterial& mat : mats) {
             fe::BoxMesh m = fe::box_mesh(16, 4, 4, {4.0, 1.0, 1.0});
             FeRun run(fe::single_block_model(m.x, connectivity(m, f), f, mat.m,
                                              solid_property(f == fe::Formulation::Solid8Full)));
