@@ -269,7 +269,10 @@ double initial_damping_ratio(const Material& m, double dte) {
 inline double damped(double dte, double r) { return r > 0 ? dte * (std::sqrt(1 + r * r) - r) : dte; }
 
 // Largest eigenvalue of the 2x2 [[a, b], [b, c]].
-inline double max_eig2(double a, double b, double c) { return 0.5 * (a + c) + std::hypot(0.5 * (a - c), b); }
+inline double max_eig2(double a, double b, double c) {
+    const double d = 0.5 * (a - c);
+    return 0.5 * (a + c) + std::sqrt(d * d + b * b);   // (not hypot: no overflow at these scales, 5x cheaper)
+}
 
 // omega^2 rho bounds of a quad (element frame), lumped mass rho t A / 4 per node and rotational
 // inertia alpha rho t A / 4. With G' = sum_I (b1, b2)_I (b1, b2)_I^T, lambda = NU M, mu = (1 - NU) M / 2

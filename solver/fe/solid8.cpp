@@ -344,31 +344,16 @@ OCC_INLINE void hex_gram(const T g[8][3], T iV, T out[2]) {
 }
 
 // FB's gamma_alpha = Lambda_alpha - sum_k c_alpha,k Lambda_k (c_alpha,k = e_alpha . g_k / V): a bound
-// on the largest eigenvalue of their Gram matrix over |Lambda|^2 = 8 (Gershgorin or the trace,
-// the smaller), from the mode coefficients m = 1..7. 1 for a parallelepiped (c = 0).
+// on the largest eigenvalue of their Gram matrix over |Lambda|^2 = 8. With the Lambda / sqrt(8)
+// orthonormal, the gammas are the rows of E - C P (E, P selections, C the 4 x 6 matrix c), whose
+// spectral norm is at most 1 + |C|_F: the bound (1 + |C|_F)^2, exactly 1 for a parallelepiped.
 template <class T>
 OCC_INLINE T hourglass_gram_bound(const T c[4][6]) {
-    T gam[4][8];
-    for (int a = 0; a < 4; ++a) {
-        for (int m = 0; m < 8; ++m) gam[a][m] = T{} * 0 + (m == kHg[a] ? 1.0 : 0.0);
-        for (int k = 0; k < 6; ++k) gam[a][kLin[k]] -= c[a][k];
-    }
-    T Gg[4][4];
+    T f = T{} * 0;
     for (int a = 0; a < 4; ++a)
-        for (int b = a; b < 4; ++b) {
-            T sum = gam[a][1] * gam[b][1];
-            for (int m = 2; m < 8; ++m) sum += gam[a][m] * gam[b][m];
-            Gg[a][b] = Gg[b][a] = sum;
-        }
-    T best = T{} * 0, tr = T{} * 0;
-    for (int a = 0; a < 4; ++a) {
-        T row = Gg[a][a];
-        for (int b = 0; b < 4; ++b)
-            if (b != a) row += vmax(Gg[a][b], -Gg[a][b]);
-        best = vmax(best, row);
-        tr += Gg[a][a];
-    }
-    return tr < best ? tr : best;
+        for (int k = 0; k < 6; ++k) f += c[a][k] * c[a][k];
+    const T n = 1 + vsqrt_any(f);
+    return n * n;
 }
 
 // The squared highest-frequency bound omega^2 rho (header) of a tetrahedron (n = 4).
