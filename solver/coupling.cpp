@@ -51,6 +51,7 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
     c.have_prev = false;
     c.cycles_summed = 0;
     c.system_gravity.assign(F.models.size(), Vec3::Zero());
+    c.body_rot_prev = mb.body_rot;
     // The supported nodes start where their bodies put them (the same as x0 unless the
     // compile-time pose and the initial state differ by rounding).
     for (const fe::Support& s : F.supports)
@@ -157,6 +158,20 @@ void apply_support_loads(const Model& model, mb::MbState& mb, Coupling& c) {
 }
 
 int begin_fe_cycles(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h) {
+    // The secant angular velocity of each body over the step: the constant rate that turns
+    // R(t) into R(t+h). The shell elements' frames follow the chord of their nodes, so the
+    // nodes' rotation rate must be this one; the body's omega(t+h) differs from it by
+    // O(h dω/dt), which the rate-form shells integrate into bending strain (a plate on a
+    // precessing body stored more energy than the body's kinetic energy).
+    std::vector<Vec3> secant;
+    if (!fe.omega.empty()) {
+        secant.assign(mb.body_rot.size(), Vec3::Zero());
+        if (c.body_rot_prev.size() != mb.body_rot.size()) c.body_rot_prev = mb.body_rot;
+        for (std::size_t b = 0; b < mb.body_rot.size(); ++b) {
+            const Eigen::AngleAxisd aa(Mat3(mb.body_rot[b] * c.body_rot_prev[b].transpose()));
+            secant[b] = aa.angle() / h * aa.axis();
+        }
+    }
     for (const fe::Support& s : model.fe.supports)
         for (std::size_t i = 0; i < s.nodes.size(); ++i) {
             const Vec3 x = node_target(model, mb, s.body, s.local[i]);
@@ -165,8 +180,9 @@ int begin_fe_cycles(const Model& model, const mb::MbState& mb, fe::FeState& fe, 
             // Shell nodes turn with the body.
             if (!fe.omega.empty())
                 for (int k = 0; k < 3; ++k)
-                    fe.omega[n + k] = s.body < 0 ? 0.0 : mb.body_omega[static_cast<std::size_t>(s.body)][k];
+                    fe.omega[n + k] = s.body < 0 ? 0.0 : secant[static_cast<std::size_t>(s.body)][k];
         }
+    c.body_rot_prev = mb.body_rot;
     if (!(fe.dt_stable > 0) || !std::isfinite(fe.dt_stable)) return c.cycles;
     double rf = 1;
     for (const fe::FeModelInfo& m : model.fe.models) rf = std::min(rf, m.reduction_factor);

@@ -33,6 +33,10 @@ struct Coupling {
     int cycles_given = 1;               // NR_OF_CYCLES (the smallest the deck gives), 1 without
     double fe_step = 0;                 // REDUCTION_FACTOR x the smallest Courant step at t = 0
     bool variable_step = false;
+    // Per body: its rotation at the start of the coming multibody step (R(t)); the supported
+    // shell nodes turn at the secant rate log(R(t+h) R(t)^T) / h, as their positions move on
+    // the chord to x_body(t+h).
+    std::vector<Mat3> body_rot_prev;
 };
 
 // Sizes the coupling, places the supported nodes on their bodies (init state) and chooses
