@@ -74,8 +74,7 @@ void run(benchmark::State& bs, int cycles_per_step) {
             mb::clear_loads(mbs);
             apply_support_loads(m, mbs, c);
             mb::step_with_restraints(m, mbs, rs, h);
-            const int k = begin_fe_cycles(m, mbs, fes, c, h);
-            for (int j = 0; j < k; ++j) fe_cycle(m, fes, c, h / k);
+            advance_fe(m, mbs, fes, c, h);
         }
         benchmark::DoNotOptimize(fes.x.data());
     }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include "solver/mb/multibody.hpp"
 
 namespace occ::solver {
@@ -28,16 +30,50 @@ void system_gravity(const Model& model, double t, Coupling& c) {
     }
 }
 
-// Adds f_ext - f_int (and the moments) of the prescribed nodes to the coupling's sums.
-void fe_accumulate_reactions(const Model& model, const fe::FeState& fe, Coupling& c) {
-    const std::size_t n = model.fe.node_ids.size();
-    for (std::size_t i = 0; i < n; ++i) {
+// The nodes of FE model m (all for m < 0).
+std::pair<std::size_t, std::size_t> node_range(const Model& model, const fe::FeState& fe, int m) {
+    if (m < 0) return {0, model.fe.node_ids.size()};
+    const fe::FeModelRange& r = fe.ranges[static_cast<std::size_t>(m)];
+    return {static_cast<std::size_t>(r.node_begin), static_cast<std::size_t>(r.node_end)};
+}
+
+// Adds f_ext - f_int (and the moments) of the prescribed nodes of FE model m (all: m < 0)
+// to the coupling's sums.
+void fe_accumulate_reactions(const Model& model, const fe::FeState& fe, Coupling& c, int m) {
+    const auto [n0, n] = node_range(model, fe, m);
+    for (std::size_t i = n0; i < n; ++i) {
         if (!fe.prescribed[i]) continue;
         for (int k = 0; k < 3; ++k) c.reaction_sum[3 * i + k] += fe.f_ext[3 * i + k] - fe.f_int[3 * i + k];
         if (!c.moment_sum.empty())
             for (int k = 0; k < 3; ++k) c.moment_sum[3 * i + k] += fe.moment_ext[3 * i + k] - fe.moment_int[3 * i + k];
     }
-    ++c.cycles_summed;
+    if (m >= 0)
+        ++c.cycles_summed[static_cast<std::size_t>(m)];
+    else
+        for (int& k : c.cycles_summed) ++k;
+}
+
+// One FE cycle of length dt of FE model m (all: m < 0): gravity at the cycle's start time,
+// the reactions accumulated, the step.
+void fe_cycle(const Model& model, fe::FeState& fe, Coupling& c, double dt, int m) {
+    const fe::FeModel& F = model.fe;
+    system_gravity(model, fe.time, c);
+    const auto [n0, n] = node_range(model, fe, m);
+    for (std::size_t i = n0; i < n; ++i) {
+        if (fe.prescribed[i]) continue;
+        const Vec3& g = c.system_gravity[static_cast<std::size_t>(F.node_model[i])];
+        for (int k = 0; k < 3; ++k) fe.f_ext[3 * i + k] = F.mass[i] * g[k];
+    }
+    // The reactions are those of the internal forces this cycle's velocity update uses (the
+    // forces at the cycle's start): the free nodes receive exactly the opposite impulse.
+    fe_accumulate_reactions(model, fe, c, m);
+    fe::step(F, model.functions, fe, dt, m);
+}
+
+// Cycles per multibody step of length h for a stable step dt_stable (x REDUCTION_FACTOR).
+int cycles_for(double h, double rf, double dt_stable) {
+    if (!(dt_stable > 0) || !std::isfinite(dt_stable)) return 1;   // nothing deformable: one cycle
+    return std::max(1, static_cast<int>(std::ceil(h / (rf * dt_stable) * (1 - 1e-12))));
 }
 
 }  // namespace
@@ -49,8 +85,10 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
     c.reaction_prev.assign(c.reaction_sum.size(), 0.0);
     c.moment_prev.assign(c.moment_sum.size(), 0.0);
     c.have_prev = false;
-    c.cycles_summed = 0;
+    const std::size_t models = fe.ranges.size();
+    c.cycles_summed.assign(models, 0);
     c.system_gravity.assign(F.models.size(), Vec3::Zero());
+    c.secant.assign(mb.body_rot.size(), Vec3::Zero());
     c.body_rot_prev = mb.body_rot;
     // The supported nodes start where their bodies put them (the same as x0 unless the
     // compile-time pose and the initial state differ by rounding).
@@ -59,23 +97,23 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
             const Vec3 x = node_target(model, mb, s.body, s.local[i]);
             for (int k = 0; k < 3; ++k) fe.x[3 * static_cast<std::size_t>(s.nodes[i]) + k] = x[k];
         }
-    double rf = 1;
-    int given = 0;
-    c.variable_step = false;
-    for (const fe::FeModelInfo& m : F.models) {
-        rf = std::min(rf, m.reduction_factor);
-        c.variable_step = c.variable_step || m.variable_step;
-        if (m.cycles > 0) given = given ? std::min(given, m.cycles) : m.cycles;
+    // Each FE model its own step (thesis B.2; with FE contact, models in contact will share one).
+    c.model_cycles.assign(models, 1);
+    c.model_cycles_given.assign(models, 1);
+    c.model_cycles_now.assign(models, 1);
+    c.model_fe_step.assign(models, std::numeric_limits<double>::infinity());
+    c.cycles = 1;
+    c.fe_step = std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < models; ++m) {
+        const double rf = F.models.empty() ? 1.0 : F.models[m].reduction_factor;
+        const int given = F.models.empty() ? 0 : F.models[m].cycles;
+        c.model_cycles_given[m] = std::max(1, given);
+        c.model_cycles[m] = std::max(cycles_for(h, rf, fe.ranges[m].dt_stable), c.model_cycles_given[m]);
+        c.model_fe_step[m] = rf * fe.ranges[m].dt_stable;
+        c.cycles = std::max(c.cycles, c.model_cycles[m]);
+        if (c.model_fe_step[m] > 0) c.fe_step = std::min(c.fe_step, c.model_fe_step[m]);
     }
-    // One FE step for all FE models: the smallest (the thesis: models in contact share it).
-    c.fe_step = rf * fe.dt_stable;
-    if (!(c.fe_step > 0) || !std::isfinite(c.fe_step)) {
-        c.cycles = 1;   // nothing deformable (only rigid / NULL parts): one cycle per step
-        return;
-    }
-    const int needed = static_cast<int>(std::ceil(h / c.fe_step * (1 - 1e-12)));
-    c.cycles = std::max({1, needed, given});
-    c.cycles_given = std::max(1, given);
+    if (!std::isfinite(c.fe_step)) c.fe_step = 0;   // nothing deformable (only rigid / NULL parts)
 }
 
 long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c) {
@@ -108,7 +146,7 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
             }
         }
         fe.time = t0;   // the system accelerations of TIME_START throughout
-        fe_cycle(model, fe, c, c.fe_step);
+        fe_cycle(model, fe, c, c.fe_step, -1);
     }
     (void)mb;
     fe.time = t0;
@@ -121,15 +159,15 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
     // The reactions of the settled state start the coupling: the bodies feel the sag at once.
     std::fill(c.reaction_sum.begin(), c.reaction_sum.end(), 0.0);
     std::fill(c.moment_sum.begin(), c.moment_sum.end(), 0.0);
-    c.cycles_summed = 0;
+    std::fill(c.cycles_summed.begin(), c.cycles_summed.end(), 0);
     c.have_prev = false;
-    fe_accumulate_reactions(model, fe, c);
+    fe_accumulate_reactions(model, fe, c, -1);
     return cycles;
 }
 
 void apply_support_loads(const Model& model, mb::MbState& mb, Coupling& c) {
-    if (c.cycles_summed == 0) return;
-    const double inv = 1.0 / c.cycles_summed;
+    if (std::all_of(c.cycles_summed.begin(), c.cycles_summed.end(), [](int k) { return k == 0; })) return;
+    double inv = 0;
     // a(n) = the average; applied 3/2 a(n) - 1/2 a(n-1) (the first time: a(n)).
     auto extrapolate = [&](std::vector<double>& sum, std::vector<double>& prev, std::size_t i) {
         Vec3 a;
@@ -141,7 +179,11 @@ void apply_support_loads(const Model& model, mb::MbState& mb, Coupling& c) {
         return a;
     };
     for (const fe::Support& s : model.fe.supports) {
-        if (s.body < 0) continue;
+        if (s.body < 0 || s.nodes.empty()) continue;
+        // the average over its own FE model's cycles
+        const int summed = c.cycles_summed[static_cast<std::size_t>(model.fe.node_model[static_cast<std::size_t>(s.nodes[0])])];
+        if (summed == 0) continue;
+        inv = 1.0 / summed;
         for (std::size_t j = 0; j < s.nodes.size(); ++j) {
             const auto i = 3 * static_cast<std::size_t>(s.nodes[j]);
             // Applied at the node's current place on the body.
@@ -154,22 +196,23 @@ void apply_support_loads(const Model& model, mb::MbState& mb, Coupling& c) {
     c.have_prev = true;
     std::fill(c.moment_sum.begin(), c.moment_sum.end(), 0.0);
     std::fill(c.reaction_sum.begin(), c.reaction_sum.end(), 0.0);
-    c.cycles_summed = 0;
+    std::fill(c.cycles_summed.begin(), c.cycles_summed.end(), 0);
 }
 
-int begin_fe_cycles(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h) {
+namespace {
+
+// Step 3: the supported nodes' velocities that land them on their bodies at t + h.
+void set_support_motion(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h) {
     // The secant angular velocity of each body over the step: the constant rate that turns
     // R(t) into R(t+h). The shell elements' frames follow the chord of their nodes, so the
     // nodes' rotation rate must be this one; the body's omega(t+h) differs from it by
     // O(h dω/dt), which the rate-form shells integrate into bending strain (a plate on a
     // precessing body stored more energy than the body's kinetic energy).
-    std::vector<Vec3> secant;
     if (!fe.omega.empty()) {
-        secant.assign(mb.body_rot.size(), Vec3::Zero());
         if (c.body_rot_prev.size() != mb.body_rot.size()) c.body_rot_prev = mb.body_rot;
         for (std::size_t b = 0; b < mb.body_rot.size(); ++b) {
             const Eigen::AngleAxisd aa(Mat3(mb.body_rot[b] * c.body_rot_prev[b].transpose()));
-            secant[b] = aa.angle() / h * aa.axis();
+            c.secant[b] = aa.angle() / h * aa.axis();
         }
     }
     for (const fe::Support& s : model.fe.supports)
@@ -180,32 +223,36 @@ int begin_fe_cycles(const Model& model, const mb::MbState& mb, fe::FeState& fe, 
             // Shell nodes turn with the body.
             if (!fe.omega.empty())
                 for (int k = 0; k < 3; ++k)
-                    fe.omega[n + k] = s.body < 0 ? 0.0 : secant[static_cast<std::size_t>(s.body)][k];
+                    fe.omega[n + k] = s.body < 0 ? 0.0 : c.secant[static_cast<std::size_t>(s.body)][k];
         }
     c.body_rot_prev = mb.body_rot;
-    if (!(fe.dt_stable > 0) || !std::isfinite(fe.dt_stable)) return c.cycles;
-    double rf = 1;
-    for (const fe::FeModelInfo& m : model.fe.models) rf = std::min(rf, m.reduction_factor);
-    const int now = static_cast<int>(std::ceil(h / (rf * fe.dt_stable) * (1 - 1e-12)));
-    // VARIABLE follows the current stable step both ways (never below the deck's NR_OF_CYCLES);
-    // CONSTANT keeps the initial step while it is stable and shortens it only when deformation
-    // (a densifying foam, a crushed element) makes the stable step shorter: never unstable.
-    return c.variable_step ? std::max(now, c.cycles_given) : std::max(c.cycles, now);
 }
 
-void fe_cycle(const Model& model, fe::FeState& fe, Coupling& c, double dt) {
-    const fe::FeModel& F = model.fe;
-    system_gravity(model, fe.time, c);
-    const std::size_t n = F.node_ids.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        if (fe.prescribed[i]) continue;
-        const Vec3& g = c.system_gravity[static_cast<std::size_t>(F.node_model[i])];
-        for (int k = 0; k < 3; ++k) fe.f_ext[3 * i + k] = F.mass[i] * g[k];
+}  // namespace
+
+FeAdvance advance_fe(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h) {
+    set_support_motion(model, mb, fe, c, h);
+    FeAdvance r;
+    r.dt_min = std::numeric_limits<double>::infinity();
+    const double t0 = fe.time;
+    for (std::size_t m = 0; m < fe.ranges.size() && !fe.failed; ++m) {
+        const fe::FeModelInfo* info = model.fe.models.empty() ? nullptr : &model.fe.models[m];
+        const int now = cycles_for(h, info ? info->reduction_factor : 1.0, fe.ranges[m].dt_stable);
+        // VARIABLE follows the current stable step both ways (never below the deck's NR_OF_CYCLES);
+        // CONSTANT keeps the initial step while it is stable and shortens it only when deformation
+        // (a densifying foam, a crushed element) makes the stable step shorter: never unstable.
+        const int k = info && info->variable_step ? std::max(now, c.model_cycles_given[m])
+                                                  : std::max(c.model_cycles[m], now);
+        c.model_cycles_now[m] = k;
+        const double dt = h / k;
+        fe.time = t0;   // every model runs t -> t + h on its own clock
+        for (int j = 0; j < k && !fe.failed; ++j) fe_cycle(model, fe, c, dt, static_cast<int>(m));
+        r.dt_min = std::min(r.dt_min, dt);
+        r.dt_max = std::max(r.dt_max, dt);
+        r.cycles_max = std::max(r.cycles_max, k);
     }
-    // The reactions are those of the internal forces this cycle's velocity update uses (the
-    // forces at the cycle's start): the free nodes receive exactly the opposite impulse.
-    fe_accumulate_reactions(model, fe, c);
-    fe::step(F, model.functions, fe, dt);
+    fe.time = t0 + h;
+    return r;
 }
 
 }  // namespace occ::solver

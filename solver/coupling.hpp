@@ -10,9 +10,11 @@
 //      by a bounded, non-accumulating term h (a(last) - a(first)) / 2: momentum is conserved;
 //   2. the multibody step t -> t + h;
 //   3. the supported nodes get the constant velocity that lands them at their places on
-//      the bodies at t + h (begin_fe_cycles): no drift between nodes and bodies;
-//   4. k FE cycles of h / k (fe_cycle): gravity on the free nodes, the central-difference
-//      step, the reactions accumulated.
+//      the bodies at t + h: no drift between nodes and bodies;
+//   4. each FE model runs its own k_m cycles of h / k_m from its own stable step and its
+//      CONTROL_FE_TIME_STEP (thesis B.2: models that are not in contact may subcycle
+//      independently; there is no FE contact yet): gravity on the free nodes, the
+//      central-difference step, the reactions accumulated. Steps 3 and 4 are advance_fe.
 // The supported nodes' mass is part of their bodies (compile_fe), so the nodes carry none.
 #include <vector>
 
@@ -27,12 +29,16 @@ struct Coupling {
     std::vector<double> moment_sum;     // 3 per node: ... of m_ext - m_int (supported shell nodes; empty without shells)
     std::vector<double> reaction_prev, moment_prev;   // the averages the last apply used (a(n-1))
     bool have_prev = false;
-    int cycles_summed = 0;
+    std::vector<int> cycles_summed;     // per FE model: its cycles summed since the last apply
     std::vector<Vec3> system_gravity;   // per FE model: its system's acceleration at the cycle's time
-    int cycles = 1;                     // FE cycles per multibody step (constant time step)
-    int cycles_given = 1;               // NR_OF_CYCLES (the smallest the deck gives), 1 without
-    double fe_step = 0;                 // REDUCTION_FACTOR x the smallest Courant step at t = 0
-    bool variable_step = false;
+    // Per FE model: cycles per multibody step chosen at t = 0 (constant step), its NR_OF_CYCLES
+    // (1 without), REDUCTION_FACTOR x its smallest stable step at t = 0, and the cycles of the
+    // current step (advance_fe).
+    std::vector<int> model_cycles, model_cycles_given, model_cycles_now;
+    std::vector<double> model_fe_step;
+    int cycles = 1;                     // the most cycles any FE model runs per multibody step (t = 0)
+    double fe_step = 0;                 // the smallest model_fe_step (the pre-stressed start's step)
+    std::vector<Vec3> secant;           // per body: its secant angular velocity over the step (advance_fe)
     // Per body: its rotation at the start of the coming multibody step (R(t)); the supported
     // shell nodes turn at the secant rate log(R(t+h) R(t)^T) / h, as their positions move on
     // the chord to x_body(t+h).
@@ -54,11 +60,14 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
 // 1. Adds the averaged reactions of the last cycles to the bodies (after mb::clear_loads).
 void apply_support_loads(const Model& model, mb::MbState& mb, Coupling& c);
 
-// 3. After the multibody step: velocities of the supported nodes for the coming cycles.
-//    Returns the number of cycles to run (the constant one, or from the current stable step).
-int begin_fe_cycles(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h);
-
-// 4. One FE cycle of length dt (gravity at the cycle's start time, step, accumulate).
-void fe_cycle(const Model& model, fe::FeState& fe, Coupling& c, double dt);
+// 3 and 4, after the multibody step t -> t + h: the supported nodes' velocities for the coming
+// cycles, then every FE model's cycles (the constant number, or more when its stable step
+// shrank; VARIABLE: from its current stable step). The FE clock ends at t + h. Stops at an FE
+// failure (fe.failed). No allocation.
+struct FeAdvance {
+    double dt_min = 0, dt_max = 0;      // the shortest and longest FE step taken
+    int cycles_max = 0;                 // the most cycles of one model
+};
+FeAdvance advance_fe(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h);
 
 }  // namespace occ::solver

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "solver/simulation.hpp"
 
 #include <chrono>
@@ -69,7 +70,8 @@ RunResult simulate(const Model& model, output::RunWriter& writer, const RunOptio
             init_coupling(model, state, fe_state, coupling, dt);
             settle(model, state, fe_state, coupling);   // INITIAL.FE_MODEL (none: nothing)
             recorder.attach_fe(&fe_state);
-            stats.dt_min = stats.dt_max = dt / coupling.cycles;
+            stats.dt_min = dt / coupling.cycles;
+            stats.dt_max = dt / *std::min_element(coupling.model_cycles.begin(), coupling.model_cycles.end());
         }
         recorder.begin(state, &restraints);
         recorder.sample_time_history(state, &restraints);
@@ -82,12 +84,10 @@ RunResult simulate(const Model& model, output::RunWriter& writer, const RunOptio
             mb::step_with_restraints(model, state, restraints, h);
             ++result.steps;
             if (has_fe && !state.failed) {
-                const int k = begin_fe_cycles(model, state, fe_state, coupling, h);
-                const double dt_fe = h / k;
-                for (int j = 0; j < k && !fe_state.failed; ++j) fe_cycle(model, fe_state, coupling, dt_fe);
+                const FeAdvance a = advance_fe(model, state, fe_state, coupling, h);
                 fe_state.time = state.time;   // no drift of the FE clock against the multibody one
-                stats.dt_min = std::min(stats.dt_min, dt_fe);
-                stats.dt_max = std::max(stats.dt_max, dt_fe);
+                stats.dt_min = std::min(stats.dt_min, a.dt_min);
+                stats.dt_max = std::max(stats.dt_max, a.dt_max);
                 if (fe_state.failed) throw RunError(fe_failure(model, fe_state));
             }
             if (state.failed) {

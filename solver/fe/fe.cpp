@@ -88,6 +88,60 @@ double initial_stable_step(const FeModel& fe, const std::vector<FunctionXY>& fun
     return best;
 }
 
+namespace {
+
+int model_of_block(const FeModel& fe, int block) {
+    return fe.parts[static_cast<std::size_t>(fe.blocks[static_cast<std::size_t>(block)].part)].fe_model;
+}
+
+// Per FE model: its contiguous node and batch ranges (the compiler numbers nodes and creates
+// blocks one FE_MODEL after the other; a model built otherwise is a programming error).
+void init_ranges(const FeModel& fe, FeState& st) {
+    const int models = std::max<int>(1, static_cast<int>(fe.models.size()));
+    st.ranges.assign(static_cast<std::size_t>(models), FeModelRange{});
+    auto model_of_node = [&](std::size_t i) { return fe.node_model.empty() ? 0 : fe.node_model[i]; };
+    auto model_of_batch = [&](std::size_t k) { return fe.models.empty() ? 0 : model_of_block(fe, st.batch_block[k]); };
+    auto ranges = [&](std::size_t count, auto&& of, int FeModelRange::*begin, int FeModelRange::*end) {
+        for (auto& r : st.ranges) r.*begin = r.*end = -1;
+        int last = -1;
+        for (std::size_t i = 0; i < count; ++i) {
+            const int m = of(i);
+            if (m < last) throw std::logic_error("fe::init: the FE models' nodes or blocks are not in model order");
+            FeModelRange& r = st.ranges[static_cast<std::size_t>(m)];
+            if (r.*begin < 0) r.*begin = static_cast<int>(i);
+            r.*end = static_cast<int>(i) + 1;
+            last = m;
+        }
+        int at = 0;   // empty ranges sit where the next model starts
+        for (auto& r : st.ranges) {
+            if (r.*begin < 0) r.*begin = r.*end = at;
+            at = r.*end;
+        }
+    };
+    ranges(fe.node_ids.size(), model_of_node, &FeModelRange::node_begin, &FeModelRange::node_end);
+    ranges(st.batch_block.size(), model_of_batch, &FeModelRange::batch_begin, &FeModelRange::batch_end);
+}
+
+// Each model's smallest step, and the smallest of all, from the batches' last values.
+void update_stable_steps(FeState& st) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    st.dt_stable = inf;
+    for (FeModelRange& r : st.ranges) {
+        r.dt_stable = inf;
+        for (int i = r.batch_begin; i < r.batch_end; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            r.dt_stable = std::min(r.dt_stable, st.batch_dt[k]);
+            if (st.batch_dt[k] < st.dt_stable) {
+                st.dt_stable = st.batch_dt[k];
+                st.dt_stable_block = st.batch_block[k];
+                st.dt_stable_element = st.batch_dt_element[k];
+            }
+        }
+    }
+}
+
+}  // namespace
+
 void init(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& st) {
     const std::size_t n = fe.node_ids.size();
     st.x = fe.x0;
@@ -132,6 +186,7 @@ void init(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
     st.thread_scratch.assign(static_cast<std::size_t>(std::max(1, st.threads)), std::vector<double>(scratch, 0.0));
     const std::size_t nb = st.batch_block.size();
     st.batch_dt.assign(nb, std::numeric_limits<double>::infinity());
+    init_ranges(fe, st);
     st.batch_dt_element.assign(nb, -1);
     st.batch_inverted.assign(nb, -1);
 
@@ -153,22 +208,28 @@ void init(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
                 st.assembly_offset[slot] = 3 * (e * nn + k);
             }
     }
-    // Stable step of the initial geometry.
-    st.dt_stable = std::numeric_limits<double>::infinity();
-    for (std::size_t b = 0; b < st.blocks.size(); ++b)
-        for (int e = 0; !fe.parts[static_cast<std::size_t>(fe.blocks[b].part)].rigid && e < fe.blocks[b].count; ++e)
-            if (scaled_step(fe.blocks[b], e, st.blocks[b].dt_crit[static_cast<std::size_t>(e)]) < st.dt_stable) {
-                st.dt_stable = scaled_step(fe.blocks[b], e, st.blocks[b].dt_crit[static_cast<std::size_t>(e)]);
-                st.dt_stable_block = static_cast<int>(b);
-                st.dt_stable_element = e;
+    // Stable steps of the initial geometry, per batch as update_forces keeps them.
+    for (std::size_t k = 0; k < nb; ++k) {
+        const auto b = static_cast<std::size_t>(st.batch_block[k]);
+        const int begin = st.batch_begin[k], end = std::min(begin + kBatch, fe.blocks[b].count);
+        for (int e = begin; e < end; ++e) {
+            const double dte = scaled_step(fe.blocks[b], e, st.blocks[b].dt_crit[static_cast<std::size_t>(e)]);
+            if (dte < st.batch_dt[k]) {
+                st.batch_dt[k] = dte;
+                st.batch_dt_element[k] = e;
             }
+        }
+    }
+    update_stable_steps(st);
 }
 
-void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& st, double dt) {
-    const auto nb = static_cast<std::int64_t>(st.batch_block.size());
+void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& st, double dt, int model) {
+    const FeModelRange all{0, static_cast<int>(fe.node_ids.size()), 0, static_cast<int>(st.batch_block.size()), 0};
+    const FeModelRange& r = model < 0 ? all : st.ranges[static_cast<std::size_t>(model)];
+    const std::int64_t b0 = r.batch_begin, b1 = r.batch_end;
     // Elements: each batch writes only its own elements' slots.
 #pragma omp parallel for schedule(static) num_threads(std::max(1, st.threads)) if (st.threads > 1)
-    for (std::int64_t i = 0; i < nb; ++i) {
+    for (std::int64_t i = b0; i < b1; ++i) {
         const int b = st.batch_block[static_cast<std::size_t>(i)];
         const int begin = st.batch_begin[static_cast<std::size_t>(i)];
         KernelContext ctx = kernel_context(fe, functions, b);
@@ -191,8 +252,7 @@ void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, 
         st.batch_dt[static_cast<std::size_t>(i)] = best;
         st.batch_dt_element[static_cast<std::size_t>(i)] = at;
     }
-    st.dt_stable = std::numeric_limits<double>::infinity();
-    for (std::int64_t i = 0; i < nb; ++i) {
+    for (std::int64_t i = b0; i < b1; ++i) {
         const auto k = static_cast<std::size_t>(i);
         if (st.batch_inverted[k] >= 0 && !st.failed) {
             st.failed = true;
@@ -200,17 +260,13 @@ void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, 
             st.failed_element = st.batch_inverted[k];
             st.failure = "inverted (its volume became zero or negative)";
         }
-        if (st.batch_dt[k] < st.dt_stable) {
-            st.dt_stable = st.batch_dt[k];
-            st.dt_stable_block = st.batch_block[k];
-            st.dt_stable_element = st.batch_dt_element[k];
-        }
     }
+    update_stable_steps(st);
     // Assembly by node, in the fixed slot order.
-    const auto n = static_cast<std::int64_t>(fe.node_ids.size());
+    const std::int64_t n0 = r.node_begin, n = r.node_end;
     bool finite = true;
 #pragma omp parallel for schedule(static) num_threads(std::max(1, st.threads)) if (st.threads > 1) reduction(&& : finite)
-    for (std::int64_t i = 0; i < n; ++i) {
+    for (std::int64_t i = n0; i < n; ++i) {
         double f0 = 0, f1 = 0, f2 = 0;
         for (std::int32_t s = st.assembly_first[static_cast<std::size_t>(i)]; s < st.assembly_first[static_cast<std::size_t>(i) + 1]; ++s) {
             const double* f = st.blocks[static_cast<std::size_t>(st.assembly_block[static_cast<std::size_t>(s)])].force.data() +
@@ -242,7 +298,7 @@ void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, 
         finite = finite && std::isfinite(m0 + m1 + m2);
     }
     if (!finite && !st.failed) {
-        for (std::int64_t i = 0; i < n; ++i)
+        for (std::int64_t i = n0; i < n; ++i)
             if (!std::isfinite(st.f_int[3 * i] + st.f_int[3 * i + 1] + st.f_int[3 * i + 2])) {
                 st.failed = true;
                 st.failed_node = static_cast<int>(i);
@@ -303,10 +359,11 @@ Eigen::Quaterniond quaternion(const Vec3& th) {
 // cannot drift) with the chord velocities (x(n+1) - x(n)) / dt: the kernels' mid-step
 // geometry x - dt v / 2 then sees an exactly rigid motion (Hughes-Winget, D = 0), whose spin
 // the shell nodes' omega take.
-void rigid_step(const FeModel& fe, FeState& st, double dt, double& w_ext) {
+void rigid_step(const FeModel& fe, FeState& st, double dt, double& w_ext, int model) {
     const bool rotations = !st.omega.empty();
     for (std::size_t r = 0; r < fe.rigid_elements.size(); ++r) {
         const RigidElement& re = fe.rigid_elements[r];
+        if (model >= 0 && re.fe_model != model) continue;
         if (!re.free || st.prescribed[static_cast<std::size_t>(re.nodes.front())]) continue;   // held
         const Mat3 R0 = st.rigid_q[r].toRotationMatrix();
         Vec3 F = Vec3::Zero(), M = Vec3::Zero(), Fe = Vec3::Zero(), Me = Vec3::Zero();
@@ -400,11 +457,13 @@ Vec3 rigid_angular_velocity(const FeModel& fe, const FeState& st, int r) {
     return R * (fe.rigid_elements[i].inertia_inv * (R.transpose() * st.rigid_l[i]));
 }
 
-void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& st, double dt) {
+void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& st, double dt, int model) {
     if (st.failed) return;
-    const std::size_t n = fe.node_ids.size();
+    const std::size_t n0 = model < 0 ? 0 : static_cast<std::size_t>(st.ranges[static_cast<std::size_t>(model)].node_begin);
+    const std::size_t n = model < 0 ? fe.node_ids.size()
+                                    : static_cast<std::size_t>(st.ranges[static_cast<std::size_t>(model)].node_end);
     double w_ext = 0, w_pre = 0;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = n0; i < n; ++i) {
         double* v = st.v.data() + 3 * i;
         const double* fe_ = st.f_ext.data() + 3 * i;
         const double* fi = st.f_int.data() + 3 * i;
@@ -433,7 +492,7 @@ void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
     }
     if (!st.omega.empty()) {
         // Shell rotations: the same central difference on the angular velocities.
-        for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t i = n0; i < n; ++i) {
             double* w = st.omega.data() + 3 * i;
             const double* me = st.moment_ext.data() + 3 * i;
             const double* mi = st.moment_int.data() + 3 * i;
@@ -450,17 +509,17 @@ void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
             }
         }
     }
-    for (std::size_t i = 0; i < 3 * n; ++i) st.x[i] += dt * st.v[i];
+    for (std::size_t i = 3 * n0; i < 3 * n; ++i) st.x[i] += dt * st.v[i];
     if (!fe.rigid_elements.empty()) {
-        rigid_step(fe, st, dt, w_ext);
+        rigid_step(fe, st, dt, w_ext, model);
         if (st.failed) return;
     }
     st.work_external += w_ext;
     st.time += dt;
-    update_forces(fe, functions, st, dt);
+    update_forces(fe, functions, st, dt, model);
     // The work through the prescribed nodes over the step, v(n+1/2) . (f_int(n) + f_int(n+1)) / 2
     // - f_ext: second order, as the kernels' midpoint internal energy (first order with f(n) alone).
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = n0; i < n; ++i) {
         if (!st.prescribed[i]) continue;
         const double* v = st.v.data() + 3 * i;
         const double* fi = st.f_int.data() + 3 * i;

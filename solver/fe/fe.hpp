@@ -35,6 +35,15 @@ struct FeEnergies {
     double balance_error() const { return kinetic + internal + hourglass - work_external - work_prescribed; }
 };
 
+// The nodes and element batches of one FE model: contiguous, in the compiler's order (one
+// FE_MODEL after the other), so that each model can run its own step (per-model subcycling,
+// solver/coupling.hpp). fe::init builds them and checks the order.
+struct FeModelRange {
+    int node_begin = 0, node_end = 0;
+    int batch_begin = 0, batch_end = 0;
+    double dt_stable = 0;              // its smallest element step of its last force evaluation
+};
+
 struct FeState {
     double time = 0;
     std::vector<double> x, v;              // 3 per node: positions (t_n), velocities (t_n - dt/2)
@@ -64,7 +73,8 @@ struct FeState {
     // Mass-proportional damping alpha of thesis eq. B.7 (1/s), per FE model; empty: none
     // (the run itself is undamped; the pre-stressed start's settling phase uses it).
     std::vector<double> mass_damping;
-    double dt_stable = 0;                  // smallest element step of the last force evaluation
+    double dt_stable = 0;                  // smallest element step of the last force evaluation (all models)
+    std::vector<FeModelRange> ranges;      // per FE model (FeModel::models; one when it has none)
     int dt_stable_block = -1, dt_stable_element = -1;
     int threads = 1;
     // Failure: an element inverted or a value became non-finite. The step stops; `failure`
@@ -92,9 +102,10 @@ FeEnergies energies(const FeModel& fe, const FeState& state);
 // zero) and the initial stable steps. Nodes flagged node_supported start prescribed.
 void init(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& state);
 
-// One central-difference step of length dt (see the header comment). No allocation.
-// Sets state.failed (and leaves the state at the failing step) instead of throwing.
-void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& state, double dt);
+// One central-difference step of length dt (see the header comment) of every FE model, or of
+// FE model `model` alone (its nodes, elements and rigid elements; the others keep their state).
+// No allocation. Sets state.failed (and leaves the state at the failing step) instead of throwing.
+void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& state, double dt, int model = -1);
 
 // Gives free rigid element r the velocity v of its centre and the angular velocity omega
 // (reference space), and its nodes the velocities of that rigid motion (initial conditions).
@@ -103,9 +114,10 @@ void set_rigid_velocity(const FeModel& fe, FeState& state, int r, const Vec3& v,
 // Angular velocity of free rigid element r: R J^-1 R^T L with R at t_n (L at t_n - dt/2).
 Vec3 rigid_angular_velocity(const FeModel& fe, const FeState& state, int r);
 
-// Recomputes the element forces and stable steps at the current x without moving
-// (after the caller moved prescribed nodes by hand, e.g. a pre-stressed start).
-void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& state, double dt);
+// Recomputes the element forces and stable steps at the current x without moving (after the
+// caller moved prescribed nodes by hand, e.g. a pre-stressed start); all models or one.
+void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& state, double dt,
+                   int model = -1);
 
 // Lumped masses from the element volumes and densities: each element's mass is shared
 // equally by its nodes (NULL material: DENSITY_NULL). Fills fe.mass (and zero added_mass).

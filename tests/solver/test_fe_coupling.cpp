@@ -128,8 +128,7 @@ struct HybridRun {
         mb::clear_loads(mb);
         apply_support_loads(model, mb, c);
         mb::step_with_restraints(model, mb, rs, h);
-        const int k = begin_fe_cycles(model, mb, fe, c, h);
-        for (int j = 0; j < k; ++j) fe_cycle(model, fe, c, h / k);
+        advance_fe(model, mb, fe, c, h);
         ASSERT_FALSE(fe.failed) << fe.failure;
     }
 };
@@ -228,7 +227,7 @@ TEST(FeCoupling, HybridModelConservesMomentum) {
         for (std::size_t n = 0; n < r.model.fe.node_ids.size(); ++n) {
             if (!r.fe.prescribed[n]) continue;
             for (int k = 0; k < 3; ++k) {
-                owed[k] += h / r.c.cycles_summed * r.c.reaction_sum[3 * n + k];
+                owed[k] += h / r.c.cycles_summed[static_cast<std::size_t>(r.model.fe.node_model[n])] * r.c.reaction_sum[3 * n + k];
                 if (!first.empty()) extra[k] += 0.5 * h * (r.c.reaction_prev[3 * n + k] - first[3 * n + k]);
             }
         }

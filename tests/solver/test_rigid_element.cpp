@@ -274,8 +274,7 @@ struct Hybrid {
         mb::clear_loads(mb);
         apply_support_loads(model, mb, c);
         mb::step(model, mb, h);
-        const int k = begin_fe_cycles(model, mb, fe, c, h);
-        for (int j = 0; j < k; ++j) fe_cycle(model, fe, c, h / k);
+        advance_fe(model, mb, fe, c, h);
         ASSERT_FALSE(fe.failed) << fe.failure;
     }
 };

@@ -80,8 +80,7 @@ struct HybridRun {
         mb::clear_loads(mb);
         apply_support_loads(model, mb, c);
         mb::step_with_restraints(model, mb, rs, h);
-        const int k = begin_fe_cycles(model, mb, fe, c, h);
-        for (int j = 0; j < k; ++j) fe_cycle(model, fe, c, h / k);
+        const int k = advance_fe(model, mb, fe, c, h).cycles_max;
         return k;
     }
 };
