@@ -29,7 +29,8 @@ foreach(script ${script_tests})
     add_test(NAME script.${name} COMMAND bash ${script})
   endif()
   set_tests_properties(script.${name} PROPERTIES
-    ENVIRONMENT "OCC_BINARY=$<TARGET_FILE:occusim>;OCC_SOURCE_DIR=${CMAKE_SOURCE_DIR};OCC_BUILD_DIR=${CMAKE_BINARY_DIR}"
+    ENVIRONMENT "OCC_BINARY=$<TARGET_FILE:occusim>;OCC_SOURCE_DIR=${CMAKE_SOURCE_DIR};OCC_BUILD_DIR=${CMAKE_BINARY_DIR};OCC_VERIFICATION_LOG=${CMAKE_BINARY_DIR}/verification.tsv"
+    FIXTURES_REQUIRED verification_log
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     TIMEOUT 900)
 endforeach()

@@ -61,7 +61,11 @@ void fe_summary(const Model& m, std::ostringstream& o) {
                             fe::element_volume(ctx, e, F.x0.data());
     }
     double rf = 1;
-    for (const auto& info : F.models) rf = std::min(rf, info.reduction_factor);
+    long given = 0;   // NR_OF_CYCLES: the smallest any FE model gives (solver/coupling.cpp init_coupling)
+    for (const auto& info : F.models) {
+        rf = std::min(rf, info.reduction_factor);
+        if (info.cycles > 0) given = given ? std::min<long>(given, info.cycles) : info.cycles;
+    }
     o << "  part                                   elements  formulation              mass [kg]   smallest step [s]\n";
     for (std::size_t p = 0; p < F.parts.size(); ++p) {
         double smallest = INFINITY;
@@ -78,7 +82,8 @@ void fe_summary(const Model& m, std::ostringstream& o) {
     if (std::isfinite(dt_min)) {
         o << "  stable step " << f("%.4g", dt_min) << " s x REDUCTION_FACTOR " << f("%g", rf) << " = " << f("%.4g", rf * dt_min)
           << " s; multibody step " << f("%g", m.control.time_step) << " s -> "
-          << static_cast<long>(std::ceil(m.control.time_step / (rf * dt_min) * (1 - 1e-12))) << " FE cycles per step\n";
+          << std::max({1L, static_cast<long>(std::ceil(m.control.time_step / (rf * dt_min) * (1 - 1e-12))), given})
+          << " FE cycles per step" << (given > 0 ? " (NR_OF_CYCLES " + std::to_string(given) + ")" : std::string()) << "\n";
         o << "  ten critical elements per part (element id: stable step [s])\n";
         for (std::size_t p = 0; p < F.parts.size(); ++p) {
             if (crit[p].empty()) continue;
