@@ -39,6 +39,7 @@ void fe_summary(const Model& m, std::ostringstream& o) {
     std::vector<double> mass(F.parts.size(), 0.0), added(F.parts.size(), 0.0);
     std::vector<std::string> forms(F.parts.size());
     double dt_min = INFINITY;
+    std::vector<double> model_dt(F.models.size(), INFINITY);   // each FE model's smallest step
     for (int bi = 0; bi < static_cast<int>(F.blocks.size()); ++bi) {
         const fe::KernelContext ctx = fe::kernel_context(F, m.functions, bi);
         const auto p = static_cast<std::size_t>(ctx.block.part);
@@ -54,17 +55,13 @@ void fe_summary(const Model& m, std::ostringstream& o) {
             const double dt = fe::scaled_step(ctx.block, e, bs.dt_crit[static_cast<std::size_t>(e)]);
             crit[p].push_back({dt, ctx.block.ids[static_cast<std::size_t>(e)]});
             dt_min = std::min(dt_min, dt);
+            double& md = model_dt[static_cast<std::size_t>(ctx.part.fe_model)];
+            md = std::min(md, dt);
         }
         if (!ctx.block.mass_scale.empty())
             for (int e = 0; e < ctx.block.count; ++e)
                 added[p] += (ctx.block.mass_scale[static_cast<std::size_t>(e)] - 1) * ctx.material.density *
                             fe::element_volume(ctx, e, F.x0.data());
-    }
-    double rf = 1;
-    long given = 0;   // NR_OF_CYCLES: the smallest any FE model gives (solver/coupling.cpp init_coupling)
-    for (const auto& info : F.models) {
-        rf = std::min(rf, info.reduction_factor);
-        if (info.cycles > 0) given = given ? std::min<long>(given, info.cycles) : info.cycles;
     }
     o << "  part                                   elements  formulation              mass [kg]   smallest step [s]\n";
     for (std::size_t p = 0; p < F.parts.size(); ++p) {
@@ -79,11 +76,23 @@ void fe_summary(const Model& m, std::ostringstream& o) {
         if (added[p] > 0)
             o << "  mass scaling (MIN_STEP): " << leaf(F.parts[p].name) << " +" << f("%.4g", added[p]) << " kg ("
               << f("%.3g", 100 * added[p] / mass[p]) << " % of its mass)\n";
+    // Each FE model its own cycles per multibody step (solver/coupling.cpp init_coupling): its
+    // stable step x its REDUCTION_FACTOR, at least its NR_OF_CYCLES.
+    for (std::size_t mi = 0; mi < F.models.size(); ++mi) {
+        const fe::FeModelInfo& info = F.models[mi];
+        o << "  FE model " << leaf(info.name) << ": ";
+        if (!std::isfinite(model_dt[mi])) {
+            o << "nothing deformable, 1 cycle per step\n";
+            continue;
+        }
+        const long cycles = std::max({1L, static_cast<long>(std::ceil(m.control.time_step / (info.reduction_factor * model_dt[mi]) * (1 - 1e-12))),
+                                      static_cast<long>(info.cycles)});
+        o << "stable step " << f("%.4g", model_dt[mi]) << " s x REDUCTION_FACTOR " << f("%g", info.reduction_factor) << " = "
+          << f("%.4g", info.reduction_factor * model_dt[mi]) << " s; multibody step " << f("%g", m.control.time_step) << " s -> "
+          << cycles << " FE cycles per step"
+          << (info.cycles > 0 ? " (NR_OF_CYCLES " + std::to_string(info.cycles) + ")" : std::string()) << "\n";
+    }
     if (std::isfinite(dt_min)) {
-        o << "  stable step " << f("%.4g", dt_min) << " s x REDUCTION_FACTOR " << f("%g", rf) << " = " << f("%.4g", rf * dt_min)
-          << " s; multibody step " << f("%g", m.control.time_step) << " s -> "
-          << std::max({1L, static_cast<long>(std::ceil(m.control.time_step / (rf * dt_min) * (1 - 1e-12))), given})
-          << " FE cycles per step" << (given > 0 ? " (NR_OF_CYCLES " + std::to_string(given) + ")" : std::string()) << "\n";
         o << "  ten critical elements per part (element id: stable step [s])\n";
         for (std::size_t p = 0; p < F.parts.size(); ++p) {
             if (crit[p].empty()) continue;

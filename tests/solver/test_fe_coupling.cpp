@@ -510,3 +510,52 @@ TEST(FeCoupling, PreStressedStartBeginsInStaticEquilibrium) {
     for (double u : released) lowest = std::min(lowest, u);
     EXPECT_GT(-lowest, 1.5 * delta);   // without settling it overshoots (dynamic factor ~2)
 }
+
+// Per-model FE steps (thesis B.2: FE models not in contact subcycle independently). Two
+// bars on two free bodies of two systems, one 100 times stiffer (10 times the wave speed):
+// each FE model runs its own cycles, the soft one ten times fewer, and the soft bar's
+// motion is the same, bit for bit, as in a deck without the stiff one: nothing of one FE
+// model's step leaks into the other's. (With one FE step for all models the soft bar ran at
+// the stiff bar's step and its result differed.)
+TEST(FeCoupling, EachFeModelRunsItsOwnStep) {
+    Bar soft, stiff;
+    soft.nx = stiff.nx = 60;   // 5 mm elements: the soft bar needs a few cycles too
+    stiff.E = 100 * soft.E;
+    const double h = 2e-4, t_end = 0.02;   // omega h = 0.18 for the stiff bar on its 2 kg body
+    const std::string a = bar_deck(soft, 1.0, h, t_end), b = bar_deck(stiff, -0.5, h, t_end);
+    // deck b's system, renamed, after deck a's
+    const std::size_t sys_a = b.find("  <SYSTEM.MODEL"), sys_end = b.find("</MADYMO>");
+    std::string second = b.substr(sys_a, sys_end - sys_a);
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"ID=\"1\" NAME=\"Sys\"", "ID=\"2\" NAME=\"Sys2\""},
+                                   {"NAME=\"Base\"", "NAME=\"Base2\""}, {"BODY=\"Base\"", "BODY=\"Base2\""},
+                                   {"NAME=\"Base_jnt\"", "NAME=\"Base2_jnt\""}, {"JOINT=\"Base_jnt\"", "JOINT=\"Base2_jnt\""},
+                                   {"NAME=\"Bar\"", "NAME=\"Bar2\""}})
+        for (std::size_t at = second.find(from); at != std::string::npos; at = second.find(from, at + to.size()))
+            second.replace(at, from.size(), to);
+    std::string both = a;
+    both.insert(both.find("</MADYMO>"), second);
+    TempDeck alone(a, "alone.xml"), pair(both, "pair.xml");
+    HybridRun r1(alone.path), r2(pair.path);
+    ASSERT_EQ(r2.model.fe.models.size(), 2u);
+    const int soft_cycles = r2.c.model_cycles[0], stiff_cycles = r2.c.model_cycles[1];
+    EXPECT_EQ(soft_cycles, r1.c.model_cycles[0]);
+    // the stable steps' ratio is 1/10: k = ceil(h / dt) gives k_stiff >= 10 h / dt_soft > 10 (k_soft - 1)
+    EXPECT_GT(soft_cycles, 1);
+    EXPECT_GT(stiff_cycles, 10 * (soft_cycles - 1));
+    const int n_soft = r1.model.fe.node_count();
+    double worst = 0, peak = 0;
+    for (int s = 0; s < static_cast<int>(std::lround(t_end / h)); ++s) {
+        r1.step();
+        r2.step();
+        for (int i = 0; i < 3 * n_soft; ++i) {
+            worst = std::max(worst, std::abs(r1.fe.x[static_cast<std::size_t>(i)] - r2.fe.x[static_cast<std::size_t>(i)]));
+            peak = std::max(peak, std::abs(r1.fe.x[static_cast<std::size_t>(i)] - r1.model.fe.x0[static_cast<std::size_t>(i)]));
+        }
+    }
+    ASSERT_GT(peak, 1e-3);   // it moved
+    occ_test::record(occ_test::current_test(), "soft bar alone vs beside a stiff one (max node difference)", worst, 0.0,
+                     "m");
+    EXPECT_EQ(worst, 0.0);
+    occ_test::record(occ_test::current_test() + ".cycles", "stiff / soft FE cycles per step",
+                     static_cast<double>(stiff_cycles) / soft_cycles, 1e9, "ratio");
+}
