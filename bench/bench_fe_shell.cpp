@@ -1,7 +1,7 @@
 // Shell kernels: element-cycles per second on a ~100k element plate, one thread.
 // design.md aims at 5 M element-cycles/s/core for four-node shells (200 ns per element).
 //   BM_Shell4Kernel/3: Shell4 (Belytschko-Tsay), ISOLIN, 3 thickness points, the kernel alone
-//   BM_Shell4Step/3:   the same inside fe::step (nodal update, assembly of forces and moments)
+//   BM_Shell4Step/3/T: the same inside fe::step (nodal update, assembly of forces and moments), T threads
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -61,6 +61,7 @@ void kernel(benchmark::State& state, fe::Formulation f) {
 void step(benchmark::State& state, fe::Formulation f) {
     const fe::FeModel m = bench_plate(f, static_cast<int>(state.range(0)));
     fe::FeState st;
+    st.threads = static_cast<int>(state.range(1));   // whole batches per thread (wall-clock time)
     fe::init(m, {}, st);
     std::vector<double> v, w;
     motion(m, v, w);
@@ -89,7 +90,7 @@ void BM_Membrane3Kernel(benchmark::State& s) { kernel(s, fe::Formulation::Membra
 }  // namespace
 
 BENCHMARK(BM_Shell4Kernel)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Shell4Step)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Shell4Step)->Args({3, 1})->Args({3, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Shell3Kernel)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Membrane4Kernel)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Membrane3Kernel)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -67,9 +67,11 @@ void element_forces(benchmark::State& bs, fe::Formulation f, int nx, int ny, int
         static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// range(0): threads (whole batches per thread; wall-clock time, UseRealTime).
 void fe_step(benchmark::State& bs, fe::Formulation f, int nx, int ny, int nz) {
     const fe::FeModel model = block_model(f, nx, ny, nz);
     fe::FeState st;
+    st.threads = static_cast<int>(bs.range(0));
     fe::init(model, kNoFunctions, st);
     set_velocities(model, st.v);
     const double dt = 1e-3 * st.dt_stable;   // small: the state stays in the linear range for many iterations
@@ -96,6 +98,6 @@ void BM_Tetra4ElementForces(benchmark::State& s) { element_forces(s, fe::Formula
 }  // namespace
 
 BENCHMARK(BM_Solid8ReducedElementForces)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Solid8ReducedFeStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Solid8ReducedFeStep)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Solid8FullElementForces)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Tetra4ElementForces)->Unit(benchmark::kMillisecond);
