@@ -456,8 +456,10 @@ const Record* DeckIndex::resolve(const Entry& e, const AttrSpec& a, const std::s
         return kind + " \"" + sr.name() + "\"";
     };
     auto not_found = [&](int scope, const std::string& name) {
-        // In a list say which name is missing; a name of another family says what it is.
-        std::string which = a.type == AttrType::RefList ? "\"" + one_line(name) + "\": " : "";
+        // In a list of several names say which one is missing; a name of another family says what it is.
+        const std::string* listed = r.find(a.name);
+        const bool several = a.type == AttrType::RefList && !(listed && trim(*listed) == trim(name));
+        std::string which = several ? "\"" + one_line(name) + "\": " : "";
         std::string other;
         for (int s = scope; s >= 0 && other.empty(); s = scopes_[s].parent)
             for (const auto& [family, objects] : scopes_[s].objects) {
