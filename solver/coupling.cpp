@@ -179,12 +179,12 @@ void apply_support_loads(const Model& model, mb::MbState& mb, Coupling& c) {
         return a;
     };
     for (const fe::Support& s : model.fe.supports) {
-        if (s.body < 0 || s.nodes.empty()) continue;
-        // the average over its own FE model's cycles
-        const int summed = c.cycles_summed[static_cast<std::size_t>(model.fe.node_model[static_cast<std::size_t>(s.nodes[0])])];
-        if (summed == 0) continue;
-        inv = 1.0 / summed;
+        if (s.body < 0) continue;
         for (std::size_t j = 0; j < s.nodes.size(); ++j) {
+            // the average over the node's own FE model's cycles (a SUPPORT is of one FE model)
+            const int summed = c.cycles_summed[static_cast<std::size_t>(model.fe.node_model[static_cast<std::size_t>(s.nodes[j])])];
+            if (summed == 0) continue;
+            inv = 1.0 / summed;
             const auto i = 3 * static_cast<std::size_t>(s.nodes[j]);
             // Applied at the node's current place on the body.
             mb::add_force_at_point(model, mb, s.body, extrapolate(c.reaction_sum, c.reaction_prev, i),

@@ -44,7 +44,7 @@ void apply_mass_scaling(FeModel& fe, const std::vector<FunctionXY>& functions) {
         const KernelContext ctx = kernel_context(fe, functions, b);
         const FeModelInfo& info = fe.models[static_cast<std::size_t>(ctx.part.fe_model)];
         blk.mass_scale.clear();
-        if (info.min_step <= 0 || ctx.part.rigid) continue;
+        if (info.min_step <= 0 || ctx.part.rigid || blk.inert) continue;
         BlockState bs;
         init_block_state(ctx, fe.x0.data(), bs);
         initial_time_steps(ctx, fe.x0.data(), bs);
@@ -74,7 +74,7 @@ double initial_stable_step(const FeModel& fe, const std::vector<FunctionXY>& fun
     double best = std::numeric_limits<double>::infinity();
     for (int b = 0; b < static_cast<int>(fe.blocks.size()); ++b) {
         const KernelContext ctx = kernel_context(fe, functions, b);
-        if (ctx.part.rigid) continue;
+        if (ctx.part.rigid || ctx.block.inert) continue;
         BlockState bs;
         init_block_state(ctx, fe.x0.data(), bs);
         initial_time_steps(ctx, fe.x0.data(), bs);
@@ -175,7 +175,7 @@ void init(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
         init_block_state(ctx, fe.x0.data(), st.blocks[static_cast<std::size_t>(b)]);
         initial_time_steps(ctx, fe.x0.data(), st.blocks[static_cast<std::size_t>(b)]);
         // Rigid and NULL-material parts move with their supports: no stress, no batches.
-        for (int e = 0; !ctx.part.rigid && e < ctx.block.count; e += kBatch) {
+        for (int e = 0; !ctx.part.rigid && !ctx.block.inert && e < ctx.block.count; e += kBatch) {
             st.batch_block.push_back(b);
             st.batch_begin.push_back(e);
         }
@@ -225,8 +225,8 @@ void init(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
 
 void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& st, double dt, int model) {
     const FeModelRange all{0, static_cast<int>(fe.node_ids.size()), 0, static_cast<int>(st.batch_block.size()), 0};
-    const FeModelRange& r = model < 0 ? all : st.ranges[static_cast<std::size_t>(model)];
-    const std::int64_t b0 = r.batch_begin, b1 = r.batch_end;
+    const FeModelRange& range = model < 0 ? all : st.ranges[static_cast<std::size_t>(model)];
+    const std::int64_t b0 = range.batch_begin, b1 = range.batch_end;
     // Elements: each batch writes only its own elements' slots.
 #pragma omp parallel for schedule(static) num_threads(std::max(1, st.threads)) if (st.threads > 1)
     for (std::int64_t i = b0; i < b1; ++i) {
@@ -263,7 +263,7 @@ void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, 
     }
     update_stable_steps(st);
     // Assembly by node, in the fixed slot order.
-    const std::int64_t n0 = r.node_begin, n = r.node_end;
+    const std::int64_t n0 = range.node_begin, n = range.node_end;
     bool finite = true;
 #pragma omp parallel for schedule(static) num_threads(std::max(1, st.threads)) if (st.threads > 1) reduction(&& : finite)
     for (std::int64_t i = n0; i < n; ++i) {
@@ -405,8 +405,10 @@ void rigid_step(const FeModel& fe, FeState& st, double dt, double& w_ext, int mo
         if (!converged || !(th.norm() < 1)) {
             st.failed = true;
             st.failed_rigid = static_cast<int>(r);
-            st.failure = "turns " + std::to_string(th.norm()) +
-                         " rad in one FE step: too fast for the step (its rotation update did not converge)";
+            st.failure = converged ? "turns " + std::to_string(th.norm()) +
+                                         " rad in one FE step (more than 1 rad): too fast for the step"
+                                   : "its rotation update did not converge (turning " + std::to_string(th.norm()) +
+                                         " rad in one FE step): too fast for the step";
             return;
         }
         st.rigid_q[r] = (st.rigid_q[r] * quaternion(th)).normalized();

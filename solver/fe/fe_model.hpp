@@ -56,6 +56,7 @@ struct ElementBlock {
     std::vector<std::int32_t> rows;    // deck line of each element's table row (messages)
     std::vector<double> mass_scale;    // per element: density factor of selective mass scaling
                                        // (MIN_STEP), empty when none; its step grows by sqrt(factor)
+    bool inert = false;                // every element inside one rigid element: no forces, no time step
     std::vector<double> rot_alpha;     // SHELL4: per element, its rotational inertia factor (the nodal
                                        // inertia it lumps is alpha x its mass / 4; shell.cpp quad_alpha),
                                        // set with the lumped mass; empty otherwise

@@ -75,10 +75,11 @@ struct PointBatch {
     double* history = nullptr;        // history_size(material, mode) per point, zero at the start
     // ---- outputs ----
     double* modulus = nullptr;        // per point: P-wave modulus M (Pa), consistent with the stress update
-    double* shear_modulus = nullptr;  // per point, optional: the shear modulus mu paired with M, so that
-                                      // lambda = M - 2 mu: eps : C : eps <= max(lambda, 0) tr(eps)^2 + 2 mu eps : eps
-                                      // holds for the tangent C. The elements' eigenvalue bound on the time
-                                      // step uses it (docs/theory-fe.md section 9); 0 is always safe
+    double* shear_modulus = nullptr;  // per point, optional: a shear modulus mu paired with M for the
+                                      // elements' bound on their highest frequency (docs/theory-fe.md
+                                      // section 9), which takes max(M - 2 mu, 0) tr(G) + 2 mu lambda_max(G):
+                                      // decreasing in mu, so a smaller mu is safe; 0 gives M tr(G), which
+                                      // bounds any tangent whose largest stiffness is M
     double* damping_ratio = nullptr;  // per point: gamma / (M dt_e)-like factor for B.22, or null:
                                       // the element's stable step is dt_e (sqrt(1 + r^2) - r) with r = this
     double* d_zz = nullptr;           // PlaneStress, optional: per point, the thickness rate of deformation

@@ -292,6 +292,9 @@ struct QuadBound {
     double out(double alpha) const { return a0 + a1 / alpha; }
 };
 QuadBound quad_bound(const Quad& q, double M, double nu, double t, double r, bool shell) {
+    // mu and lambda from NU, not PointBatch::shear_modulus: the plane-stress materials (ISOLIN,
+    // ISOTEN, ISOPLA) are elastic-isotropic in their stiffest state, and the compile-time
+    // rotational inertia (quad_alpha) must use the same values
     const double mu = 0.5 * (1 - nu) * M, lam = nu * M;
     double s11 = 0, s22 = 0, s12 = 0, gg = 0, ggr = 0;
     for (int i = 0; i < 4; ++i) {
@@ -846,9 +849,9 @@ BatchResult tri_forces(const KernelContext& ctx, int begin, int end, const doubl
         for (int i = 0; i < 3; ++i) bb += tr.b1[i] * tr.b1[i] + tr.b2[i] * tr.b2[i];
         const double w2 = tri_in_plane_bound(tr, Mmax, S.nu);
         double step = bounded_step(w2, S.rho, rmax, S.damped ? dte[j * np] : 0);
-        if constexpr (kShell)
-            step = std::min(step, damped(std::sqrt(rotational_step2(false, Mmax, 0.5 * (1 - S.nu) * Mmax, S.rho, t, A, bb)),
-                                         rmax));
+        if constexpr (kShell)   // the rotational modes' step, its B.22 ratio rescaled to it as well
+            step = std::min(step, bounded_step(4 * S.rho / rotational_step2(false, Mmax, 0.5 * (1 - S.nu) * Mmax, S.rho, t, A, bb),
+                                               S.rho, rmax, S.damped ? dte[j * np] : 0));
         st.dt_crit[static_cast<std::size_t>(e)] = step;
     }
     return {};
@@ -883,8 +886,8 @@ void surface_time_steps(const KernelContext& ctx, const double* x, BlockState& s
             for (int i = 0; i < 3; ++i) bb += tr.b1[i] * tr.b1[i] + tr.b2[i] * tr.b2[i];
             dt = bounded_step(tri_in_plane_bound(tr, M, nu), rho, r, dtc);
             if constexpr (kShell)
-                dt = std::min(dt, damped(std::sqrt(rotational_step2(false, M, 0.5 * (1 - nu) * M, rho, t, tr.area, bb)),
-                                         r));
+                dt = std::min(dt, bounded_step(4 * rho / rotational_step2(false, M, 0.5 * (1 - nu) * M, rho, t, tr.area, bb),
+                                               rho, r, dtc));
         }
         st.dt_crit[static_cast<std::size_t>(e)] = dt;
     }

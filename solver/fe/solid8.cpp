@@ -44,11 +44,13 @@
 //   tr eps <= sqrt(tr G) |u| / V (Cauchy-Schwarz),   eps : eps <= lambda_max(G) |u|^2 / V^2,
 // and u^T K u = V eps : C : eps <= V (max(lambda, 0) (tr eps)^2 + 2 mu eps : eps) with lambda = M - 2 mu
 // (PointBatch::shear_modulus) give
-//   omega^2 <= n max(lambda tr G + 2 mu g, kappa M tr G) / (rho V^2),   dt_e = 2 / omega,
-// g >= lambda_max(G) Gershgorin's bound. The second term is the FB hourglass modes' (one-point
-// hexahedron, HOURGLASS_PAR = kappa); for a parallelepiped they are orthogonal to the uniform
-// strains and the maximum, not the sum, is exact. The bound is attained by a lone element
-// (its uniform expansion) and by a free corner nearly (docs/theory-fe.md section 9: the classical
+//   omega^2 <= (n (lambda tr G + 2 mu g) + kappa M tr G hg) / (rho V^2),   dt_e = 2 / omega,
+// g >= lambda_max(G) (Gershgorin's bound or the trace). The second term is the FB hourglass
+// stiffness of the one-point hexahedron (HOURGLASS_PAR = kappa; hg bounds its Gram matrix,
+// hourglass_gram_bound). The two are added: their maximum would be exact for a parallelepiped,
+// whose hourglass modes are orthogonal to the uniform strains, but not for a distorted element.
+// The bound is attained by a lone element (its uniform expansion) and nearly by a free corner
+// (docs/theory-fe.md section 9: the classical
 // L_c / c with L_c = V / A_max, which the B.20 damping still uses as the element's Courant step,
 // is up to 1.7 times too long at NU = 0.499). With damping dt = dt_e (sqrt(1 + r^2) - r) (thesis
 // eq. B.22), r = beta / dt_e from the material's ratio beta / dt_Courant.
@@ -1308,14 +1310,9 @@ void stress_solid(const KernelContext& ctx, const double* x, const BlockState& s
         } else {
             // Eight points, each weighted by det J (its share of the current volume).
             const std::int32_t* conn = ctx.block.nodes.data() + 8 * static_cast<std::ptrdiff_t>(el);
-            double ex[8][3], g[8][3], ex0[8][3], g0[8][3];
+            double ex[8][3], ex0[8][3];
             to_modes(x, conn, ex);
-            const double V = hex_gradients(ex, g);
-            double V0 = 0;
-            if (stretch) {
-                to_modes(x0, conn, ex0);
-                V0 = hex_gradients(ex0, g0);
-            }
+            if (stretch) to_modes(x0, conn, ex0);
             double mean[6] = {0, 0, 0, 0, 0, 0}, w[8], wsum = 0, ep = 0;
             for (int p = 0; p < 8; ++p) {
                 double a, b, c, J[9];
@@ -1335,8 +1332,6 @@ void stress_solid(const KernelContext& ctx, const double* x, const BlockState& s
                     jacobian_at(ex0, a, b, c, J0);
                     inv3(J0, det3(J0), J0i);
                     matmul(J, J0i, F);
-                    const double scale = std::cbrt((V / V0) / det3(F));   // F-bar, as the kernel (R unchanged)
-                    for (double& f : F) f *= scale;
                     polar(F, R, U);
                     to_rotated(R, sp, sig);
                 } else {

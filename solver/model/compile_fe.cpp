@@ -98,13 +98,14 @@ public:
         check_materials();
         fe::compute_lumped_mass(fe_, m_.functions);
         check_initial_geometry();
+        rigid_element_groups();   // before mass scaling: the elements inside one need none
         fe::apply_mass_scaling(fe_, m_.functions);
         for (const Record* s : ix_.children(root, "SYSTEM.MODEL")) {
             for (const Record* r : ix_.children(*s, "SUPPORT")) support(*r, nullptr);
             for (const Record* f : ix_.children(*s, "FE_MODEL"))
                 for (const Record* r : ix_.children(*f, "SUPPORT")) support(*r, f);
         }
-        rigid_elements();
+        rigid_element_bodies();
         check_unsupported();
         move_mass_to_bodies();
         for (const Record* r : ix_.children(root, "OUTPUT_FE")) {
@@ -523,7 +524,10 @@ private:
         std::vector<std::int32_t> nodes = node_list(r, mi, names);
         for (const Record* g : ix_.refs(r, "GROUP_LIST")) {
             auto it = group_nodes_.find(g);
-            if (it == group_nodes_.end()) ix_.fail(r, "GROUP_LIST", "\"" + g->name() + "\" is not a GROUP_FE of this FE_MODEL");
+            if (it == group_nodes_.end() || group_model_.at(g) != mi)
+                ix_.fail(r, "GROUP_LIST", "\"" + g->name() + "\" is not a GROUP_FE of FE_MODEL \"" +
+                                              leaf(fe_.models[static_cast<size_t>(mi)].name) +
+                                              "\" (a SUPPORT ties the nodes of one FE model)");
             nodes.insert(nodes.end(), it->second.begin(), it->second.end());
         }
         std::sort(nodes.begin(), nodes.end());
@@ -547,7 +551,7 @@ private:
     // RIGID_ELEMENT: the nodes of its groups move as one rigid body; RIGID_ELEMENTs sharing
     // nodes are one body (MADYMO merges them). With a supported node the whole group joins
     // that body (a Support, as a rigid part); else it is a free body of its nodes' masses.
-    void rigid_elements() {
+    void rigid_element_groups() {
         struct Raw {
             const Record* r;
             int mi;
@@ -567,7 +571,7 @@ private:
                     }
                     std::sort(raw.nodes.begin(), raw.nodes.end());
                     raw.nodes.erase(std::unique(raw.nodes.begin(), raw.nodes.end()), raw.nodes.end());
-                    if (raw.nodes.empty()) ix_.fail(*r, "GROUP_LIST", "lists no group (GROUP_LIST_EXCL took them all out)");
+                    if (raw.nodes.empty()) ix_.fail(*r, "GROUP_LIST", "its groups have no nodes");
                     raws.push_back(std::move(raw));
                 }
         if (raws.empty()) return;
@@ -603,11 +607,36 @@ private:
             if (i != k) re.merged.push_back(ix_.path_of(*raws[i].r));
             re.nodes.insert(re.nodes.end(), raws[i].nodes.begin(), raws[i].nodes.end());
         }
-        fe_.node_supported.resize(fe_.node_ids.size(), 0);
+        std::vector<int> owner_of(fe_.node_ids.size(), -1);   // node -> its rigid element
         for (size_t e = 0; e < fe_.rigid_elements.size(); ++e) {
             fe::RigidElement& re = fe_.rigid_elements[e];
             std::sort(re.nodes.begin(), re.nodes.end());
             re.nodes.erase(std::unique(re.nodes.begin(), re.nodes.end()), re.nodes.end());
+            for (int n : re.nodes) owner_of[static_cast<size_t>(n)] = static_cast<int>(e);
+        }
+        rigid_first_ = std::move(first);
+        // A block whose every element lies inside one rigid element deforms never: it keeps its
+        // mass but computes no forces and sets no time step (a steel part made rigid does not
+        // keep its short step).
+        for (fe::ElementBlock& b : fe_.blocks) {
+            const int nn = fe::nodes_per_element(b.formulation);
+            bool inert = b.count > 0;
+            for (int e = 0; inert && e < b.count; ++e) {
+                const int o = owner_of[static_cast<size_t>(b.nodes[static_cast<size_t>(e * nn)])];
+                for (int k = 0; inert && k < nn; ++k)
+                    inert = o >= 0 && owner_of[static_cast<size_t>(b.nodes[static_cast<size_t>(e * nn + k)])] == o;
+            }
+            b.inert = inert;
+        }
+    }
+
+    // With a supported node a rigid element joins that body (a Support, as a rigid part); else
+    // it is a free body of its nodes' masses (mass scaling included).
+    void rigid_element_bodies() {
+        const std::vector<const Record*>& first = rigid_first_;
+        fe_.node_supported.resize(fe_.node_ids.size(), 0);
+        for (size_t e = 0; e < fe_.rigid_elements.size(); ++e) {
+            fe::RigidElement& re = fe_.rigid_elements[e];
             const Record& rec = *first[e];
             const std::string merged =
                 re.merged.empty() ? "" : " (merged with " + join_leaves(re.merged) + ": they share nodes)";
@@ -698,6 +727,7 @@ private:
     }
 
     bool in_free_rigid(size_t n) const { return !fe_.node_rigid.empty() && fe_.node_rigid[n] >= 0; }
+    std::vector<const Record*> rigid_first_;   // per rigid element: its first RIGID_ELEMENT (messages)
 
     // Rigid parts and massless (NULL) nodes cannot move on their own (a free rigid element
     // moves them).

@@ -47,7 +47,7 @@ void fe_summary(const Model& m, std::ostringstream& o) {
         forms[p] += std::string(forms[p].empty() ? "" : ", ") + fe::formulation_name(ctx.block.formulation);
         for (int e = 0; e < ctx.block.count; ++e)
             mass[p] += ctx.material.density * fe::element_volume(ctx, e, F.x0.data());
-        if (ctx.part.rigid) continue;
+        if (ctx.part.rigid || ctx.block.inert) continue;   // no time step of their own
         fe::BlockState bs;
         fe::init_block_state(ctx, F.x0.data(), bs);
         fe::initial_time_steps(ctx, F.x0.data(), bs);
@@ -69,7 +69,9 @@ void fe_summary(const Model& m, std::ostringstream& o) {
         for (const Crit& c : crit[p]) smallest = std::min(smallest, c.dt);
         char line[512];
         std::snprintf(line, sizeof line, "  %-38s %8zu  %-24s %-11.5g %s\n", F.parts[p].name.c_str(), count[p], forms[p].c_str(),
-                      mass[p], F.parts[p].rigid ? "rigid (moves with its support)" : f("%.4g", smallest).c_str());
+                      mass[p], F.parts[p].rigid ? "rigid (moves with its support)"
+                                              : std::isfinite(smallest) ? f("%.4g", smallest).c_str()
+                                                                        : "inside a RIGID_ELEMENT (no step of its own)");
         o << line;
     }
     for (std::size_t p = 0; p < F.parts.size(); ++p)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -86,13 +87,29 @@ Mat3 block_inertia() {
     return Vec3(sy + sz, sx + sz, sx + sy).asDiagonal();   // the masses are products of 1-D weights
 }
 
+
+// The elements' elastic stable step. A block wholly inside one rigid element computes no
+// forces and has no step of its own (ElementBlock::inert); its rigid motion still needs a
+// step, and this one keeps the tests' step-size arguments.
+double elastic_step(const Model& model) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < static_cast<int>(model.fe.blocks.size()); ++b) {
+        const fe::KernelContext ctx = fe::kernel_context(model.fe, model.functions, b);
+        fe::BlockState bs;
+        fe::init_block_state(ctx, model.fe.x0.data(), bs);
+        fe::initial_time_steps(ctx, model.fe.x0.data(), bs);
+        for (double d : bs.dt_crit) best = std::min(best, d);
+    }
+    return best;
+}
+
 struct FreeRun {
     Model model;
     fe::FeState st;
     explicit FreeRun(const std::string& tag) : model(model_of(block_deck(), tag)) {
         fe::init(model.fe, model.functions, st);
     }
-    double dt() const { return 0.9 * st.dt_stable; }
+    double dt() const { return std::isfinite(st.dt_stable) ? 0.9 * st.dt_stable : 0.9 * elastic_step(model); }
     void step(double h) {
         fe::step(model.fe, model.functions, st, h);
         ASSERT_FALSE(st.failed) << st.failure;
@@ -336,6 +353,16 @@ TEST(FeRigidElement, MassOnElasticBarHasTheSpringMassFrequency) {
     EXPECT_LT(balance, 0.01);
     // The block stays rigid while the bar deforms; the bar stored energy (it worked as a spring).
     EXPECT_GT(fe::energies(r.model.fe, r.fe).internal, 0.0);
+    // The heavy block's elements lie inside the rigid element: they set no step, the bar does.
+    for (const fe::ElementBlock& b : r.model.fe.blocks)
+        EXPECT_EQ(b.inert, r.model.fe.parts[static_cast<std::size_t>(b.part)].name.find("Mass_prt") != std::string::npos);
+    Model bar_only = r.model;
+    for (fe::ElementBlock& b : bar_only.fe.blocks) b.inert = false;   // as before: the block counted too
+    fe::FeState with_block;
+    fe::init(bar_only.fe, bar_only.functions, with_block);
+    fe::FeState now;
+    fe::init(r.model.fe, r.model.functions, now);
+    EXPECT_GE(now.dt_stable, with_block.dt_stable);
 }
 
 // 4. A RIGID_ELEMENT with a supported node moves with that body. The bar of the spring deck
@@ -486,7 +513,10 @@ TEST(FeRigidElement, ShellPlateSpinsRigidly) {
     fe::set_rigid_velocity(m.fe, st, 0, Vec3(0.2, 0, -0.1), Vec3(15, -25, 30));
     const double e0 = fe::energies(m.fe, st).kinetic;
     const Vec3 l0 = st.rigid_l[0];
-    const double dt = 0.9 * st.dt_stable;
+    // its elements lie inside the rigid element: they compute nothing and set no step
+    EXPECT_TRUE(m.fe.blocks[0].inert);
+    EXPECT_FALSE(std::isfinite(st.dt_stable));
+    const double dt = 0.9 * elastic_step(m);
     double de = 0, stored = 0;
     for (int s = 0; s < 5000; ++s) {
         fe::step(m.fe, m.functions, st, dt);
