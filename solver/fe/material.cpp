@@ -214,6 +214,23 @@ void update_null(PointBatch& b) {
 void update_isolin(const Material& m, PointBatch& b) {
     const bool damped = m.damping != DampMethod::None && m.damp_coef > 0;
     const double M = p_wave_modulus(m.E, m.nu, b.mode);
+    if (!damped && b.mode == StressMode::PlaneStress && !b.d_zz && !b.shear_modulus) {
+        // The shells' common case: hooke_increment's plane-stress branch with its per-point
+        // divisions hoisted ((dt c) and (dt 2 G) are its own left-to-right products: bit-identical).
+        const double c = m.E / (1 - m.nu * m.nu), G = m.E / (2 * (1 + m.nu));
+        const double dtc = b.dt * c, dt2G = b.dt * 2 * G, nu = m.nu;
+        for (int p = 0; p < b.n; ++p) {
+            double* s = b.stress + 6 * p;
+            const double* D = b.D + 6 * p;
+            s[0] += dtc * (D[0] + nu * D[1]);
+            s[1] += dtc * (D[1] + nu * D[0]);
+            s[2] += 0.0;
+            for (int k = 3; k < 6; ++k) s[k] += dt2G * D[k];
+            b.modulus[p] = M;
+            if (b.damping_ratio) b.damping_ratio[p] = 0;
+        }
+        return;
+    }
     for (int p = 0; p < b.n; ++p) {
         double* s = b.stress + 6 * p;
         const double* D = b.D + 6 * p;

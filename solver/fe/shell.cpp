@@ -77,6 +77,12 @@
 #include "solver/fe/fe.hpp"
 #include "solver/fe/kernels.hpp"
 
+// The SHELL4 / MEM4 lane vectors never cross a call boundary (their helpers are always
+// inlined), so the AVX argument-passing ABI note does not apply; GCC 12 also warns "maybe
+// uninitialized" on lane-by-lane stores into arrays of vectors (a known false positive; as solid8.cpp).
+#pragma GCC diagnostic ignored "-Wpsabi"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 namespace occ::solver::fe {
 
 ThicknessRule thickness_rule(int n) {
@@ -367,6 +373,10 @@ inline double courant2(double Ls, double M, double rho) { return M > 0 && rho > 
 inline double layer_power(const double* s, const double* d) {
     return s[0] * d[0] + s[1] * d[1] + 2 * s[3] * d[3] + 2 * kKappa * (s[4] * d[4] + s[5] * d[5]);
 }
+template <class V>
+[[gnu::always_inline]] inline V layer_power_v(const V* s, const V* d) {
+    return s[0] * d[0] + s[1] * d[1] + 2 * s[3] * d[3] + 2 * kKappa * (s[4] * d[4] + s[5] * d[5]);
+}
 
 struct BlockSetup {
     int layers = 1;
@@ -454,197 +464,471 @@ inline void gather(const double* x, const std::int32_t* nd, int nn, const double
 
 // ---------------------------------------------------------------------------------------------
 // Quadrilaterals: SHELL4 (kShell) and MEM4.
-template <bool kShell>
-BatchResult quad_forces(const KernelContext& ctx, int begin, int end, const double* x, const double* v, double dt,
-                        BlockState& st) {
-    const BlockSetup S = setup(ctx, kShell);
-    const int np = S.layers;
-    const int es = st.element_state_size;
-    const double t = S.t;
-    double zk[kMaxThicknessPoints], wk[kMaxThicknessPoints];   // heights and weights (m)
-    for (int k = 0; k < np; ++k) {
-        zk[k] = 0.5 * t * S.rule.zeta[k];
-        wk[k] = 0.5 * t * S.rule.weight[k];
-    }
-    const double* omega = kShell ? ctx.omega : nullptr;
+//
+// N elements at once, one per lane of a GCC vector of N doubles (as solid8.cpp's one-point
+// hexahedron): N = 2 fills an SSE2 register, N = 4 an AVX register (chosen at run time where
+// the CPU has AVX2), N = 1 is the plain scalar code. Every lane performs the same IEEE
+// operations in the same order as the scalar code (no FMA contraction in ISO C++ mode), so all
+// paths give bit-identical results. Lanes past the batch's end compute on a copy of the
+// group's first element and are never stored. A group with a failing element (degenerate,
+// crossed or flipped) is redone lane by lane with N = 1, so that the failure is reported at
+// the same element, with the same state written before it, as element by element.
+#define OCC_INLINE [[gnu::always_inline]] inline
 
-    // Batch scratch (no allocation; see init_surface).
-    struct Mid {
-        double area, bb, p_old;
-        double q[5];   // hourglass rates: membrane x, y; w; rotations x, y
-    };
-    Mid mid[kBatch];
+template <int N>
+struct QLanes {
+    typedef double type __attribute__((vector_size(8 * N)));
+    typedef long mask __attribute__((vector_size(8 * N)));
+};
+static_assert(kBatch % 4 == 0);
+
+template <class V>
+OCC_INLINE V vsqrt(V a) {
+    V r;
+    for (int l = 0; l < static_cast<int>(sizeof(V) / 8); ++l) r[l] = __builtin_sqrt(a[l]);
+    return r;
+}
+template <class V>
+OCC_INLINE V vmax(V a, V b) { return a < b ? b : a; }   // std::max(a, b), lane by lane
+template <class V>
+OCC_INLINE V vdot(const V* a, const V* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// quad_geometry (same operations, same order) without the early returns: the mask of the
+// lanes whose quad is valid.
+template <class V, class Mk>
+struct QuadV {
+    V e[3][3];
+    V x[4], y[4], z[4];
+    V area, b1[4], b2[4], g[4], zg, bb;
+    Mk negative_corners;
+};
+template <class V, class Mk>
+OCC_INLINE Mk quad_geometry_v(const V p[4][3], QuadV<V, Mk>& q) {
+    V r31[3], r42[3], n[3];
+    for (int k = 0; k < 3; ++k) {
+        r31[k] = p[2][k] - p[0][k];
+        r42[k] = p[3][k] - p[1][k];
+    }
+    n[0] = r31[1] * r42[2] - r31[2] * r42[1];
+    n[1] = r31[2] * r42[0] - r31[0] * r42[2];
+    n[2] = r31[0] * r42[1] - r31[1] * r42[0];
+    const V nn2 = vdot(n, n);
+    Mk ok = nn2 > kDegenerate * kDegenerate * vdot(r31, r31) * vdot(r42, r42);
+    const V inn = 1 / vsqrt(nn2);
+    for (int k = 0; k < 3; ++k) q.e[2][k] = n[k] * inn;
+    V s[3];
+    for (int k = 0; k < 3; ++k) s[k] = p[1][k] + p[2][k] - p[0][k] - p[3][k];
+    const V sn = vdot(s, q.e[2]);
+    for (int k = 0; k < 3; ++k) s[k] -= sn * q.e[2][k];
+    const V l2 = vdot(s, s);
+    ok &= l2 > 0;
+    const V il = 1 / vsqrt(l2);
+    for (int k = 0; k < 3; ++k) q.e[0][k] = s[k] * il;
+    q.e[1][0] = q.e[2][1] * q.e[0][2] - q.e[2][2] * q.e[0][1];
+    q.e[1][1] = q.e[2][2] * q.e[0][0] - q.e[2][0] * q.e[0][2];
+    q.e[1][2] = q.e[2][0] * q.e[0][1] - q.e[2][1] * q.e[0][0];
+    V c[3];
+    for (int k = 0; k < 3; ++k) c[k] = 0.25 * (p[0][k] + p[1][k] + p[2][k] + p[3][k]);
+    for (int i = 0; i < 4; ++i) {
+        V d[3];
+        for (int k = 0; k < 3; ++k) d[k] = p[i][k] - c[k];
+        q.x[i] = vdot(q.e[0], d);
+        q.y[i] = vdot(q.e[1], d);
+        q.z[i] = vdot(q.e[2], d);
+    }
+    const V a2 = (q.x[2] - q.x[0]) * (q.y[3] - q.y[1]) + (q.x[1] - q.x[3]) * (q.y[2] - q.y[0]);
+    ok &= a2 > 0;
+    q.area = 0.5 * a2;
+    const V inv = 1 / a2;
+    q.b1[0] = (q.y[1] - q.y[3]) * inv;
+    q.b1[1] = (q.y[2] - q.y[0]) * inv;
+    q.b1[2] = (q.y[3] - q.y[1]) * inv;
+    q.b1[3] = (q.y[0] - q.y[2]) * inv;
+    q.b2[0] = (q.x[3] - q.x[1]) * inv;
+    q.b2[1] = (q.x[0] - q.x[2]) * inv;
+    q.b2[2] = (q.x[1] - q.x[3]) * inv;
+    q.b2[3] = (q.x[2] - q.x[0]) * inv;
+    const V hx = q.x[0] - q.x[1] + q.x[2] - q.x[3], hy = q.y[0] - q.y[1] + q.y[2] - q.y[3];
+    static constexpr double h[4] = {1, -1, 1, -1};
+    q.zg = q.bb = V{};
+    q.negative_corners = Mk{};
+    for (int i = 0; i < 4; ++i) {
+        q.g[i] = h[i] - hx * q.b1[i] - hy * q.b2[i];
+        q.zg += q.g[i] * q.z[i];
+        q.bb += q.b1[i] * q.b1[i] + q.b2[i] * q.b2[i];
+        const int nx = (i + 1) & 3, pv = (i + 3) & 3;
+        const V cr = (q.x[nx] - q.x[i]) * (q.y[pv] - q.y[i]) - (q.y[nx] - q.y[i]) * (q.x[pv] - q.x[i]);
+        q.negative_corners -= cr < 0;   // a true comparison is -1
+    }
+    return ok;
+}
+
+// quad_bound, lane by lane (same expressions).
+template <class V, class Mk>
+OCC_INLINE void quad_bound_v(const QuadV<V, Mk>& q, V M, double nu, double t, double r, bool shell, V& in, V& a0,
+                             V& a1) {
+    const V mu = 0.5 * (1 - nu) * M, lam = nu * M;
+    V s11{}, s22{}, s12{}, gg{}, ggr{};
+    for (int i = 0; i < 4; ++i) {
+        s11 += q.b1[i] * q.b1[i];
+        s22 += q.b2[i] * q.b2[i];
+        s12 += q.b1[i] * q.b2[i];
+        gg += q.g[i] * q.g[i];
+        ggr += q.g[i] * q.g[i] * (q.x[i] * q.x[i] + q.y[i] * q.y[i]);
+    }
+    const V d = 0.5 * (s11 - s22);
+    const V tr = s11 + s22, gmax = 0.5 * (s11 + s22) + vsqrt(d * d + s12 * s12);   // max_eig2
+    in = 4 * (lam * tr + 2 * mu * gmax) + 0.5 * r * M * q.bb * (gg + q.zg * q.zg * q.bb);
+    a0 = a1 = V{};
+    if (shell) {
+        const V bb2 = q.bb * q.bb;
+        a0 = kKappa * mu * 4 * gmax + r * kKappa * mu * t * t * bb2 * 4 * gg / 12;
+        a1 = kKappa * mu + t * t * (lam * tr + 2 * mu * gmax) / 3 + r * kKappa * mu * t * t * bb2 * ggr / 12 +
+             r * M * t * t * q.bb * gg / 48;
+    }
+}
+
+// Batch scratch shared by the passes (no allocation; see init_surface).
+struct QuadMid {
+    double area, bb, p_old;
+    double q[5];   // hourglass rates: membrane x, y; w; rotations x, y
+};
+struct QuadScratch {
+    QuadMid mid[kBatch];
     double D[kBatch * kMaxThicknessPoints * 6];
     double modulus[kBatch * kMaxThicknessPoints], ratio[kBatch * kMaxThicknessPoints];
     double dte[kBatch * kMaxThicknessPoints];
+};
+struct QuadConst {
+    BlockSetup S;
+    int np, es;
+    double t;
+    double zk[kMaxThicknessPoints], wk[kMaxThicknessPoints];   // heights and weights (m)
+    const double* omega;
+};
+
+// Pass 1 for the lanes j0 .. j0 + live - 1 of the batch: the rate of deformation at the
+// mid-step geometry. Returns the first element whose geometry fails, -1 when none does.
+template <bool kShell, int N>
+OCC_INLINE int quad_rates(const KernelContext& ctx, const QuadConst& C, int begin, int j0, int live, const double* x,
+                          const double* v, double dt, BlockState& st, QuadScratch& W) {
+    using V = typename QLanes<N>::type;
+    using Mk = typename QLanes<N>::mask;
+    const int np = C.np;
+    int el[N];   // the lanes' elements
+    const std::int32_t* nd[N];
+    for (int l = 0; l < N; ++l) {
+        el[l] = begin + j0 + (l < live ? l : 0);
+        nd[l] = ctx.block.nodes.data() + static_cast<std::size_t>(el[l]) * 4;
+    }
+    V pm[4][3], vg[4][3], wg[4][3];
+    for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 3; ++k) {
+            for (int l = 0; l < N; ++l) {
+                vg[i][k][l] = v[3 * nd[l][i] + k];
+                pm[i][k][l] = x[3 * nd[l][i] + k];
+                wg[i][k][l] = C.omega ? C.omega[3 * nd[l][i] + k] : 0.0;
+            }
+            pm[i][k] = pm[i][k] - 0.5 * dt * vg[i][k];
+        }
+    QuadV<V, Mk> q;
+    const Mk ok = quad_geometry_v(pm, q);
+    for (int l = 0; l < live; ++l)
+        if (!ok[l]) return begin + j0 + l;
+    V vl[4][3], wl[4][3];
+    for (int i = 0; i < 4; ++i)
+        for (int c = 0; c < 3; ++c) {
+            vl[i][c] = vdot(q.e[c], vg[i]);
+            wl[i][c] = C.omega ? vdot(q.e[c], wg[i]) : V{};
+        }
+    V dxx{}, dyy{}, dxy2{}, dzx{}, dzy{};   // membrane, grad v_z
+    V kxx{}, kyy{}, kxy2{}, wx{}, wy{};     // curvature rates, mean rotation rate
+    V q0{}, q1{}, q2{}, q3{}, q4{};
+    for (int i = 0; i < 4; ++i) {
+        dxx += q.b1[i] * vl[i][0];
+        dyy += q.b2[i] * vl[i][1];
+        dxy2 += q.b2[i] * vl[i][0] + q.b1[i] * vl[i][1];
+        dzx += q.b1[i] * vl[i][2];
+        dzy += q.b2[i] * vl[i][2];
+        q0 += q.g[i] * vl[i][0];
+        q1 += q.g[i] * vl[i][1];
+        if constexpr (kShell) {
+            q2 += q.g[i] * (vl[i][2] + 0.5 * (q.x[i] * wl[i][1] - q.y[i] * wl[i][0]));
+            kxx += q.b1[i] * wl[i][1];
+            kyy -= q.b2[i] * wl[i][0];
+            kxy2 += q.b2[i] * wl[i][1] - q.b1[i] * wl[i][0];
+            wx += 0.25 * wl[i][0];
+            wy += 0.25 * wl[i][1];
+            q3 += q.g[i] * wl[i][0];
+            q4 += q.g[i] * wl[i][1];
+        } else {
+            q2 += q.g[i] * vl[i][2];
+        }
+    }
+    const V m0 = q0 + q.zg * dzx, m1 = q1 + q.zg * dzy;   // rigid-link warping term (header comment)
+    const V gzx = dzx + wy, gyz = dzy - wx;               // engineering transverse shears
+    V p_old{};
+    for (int k = 0; k < np; ++k) {
+        V dk[6];
+        dk[0] = dxx + C.zk[k] * kxx;
+        dk[1] = dyy + C.zk[k] * kyy;
+        dk[2] = V{};
+        dk[3] = 0.5 * (dxy2 + C.zk[k] * kxy2);
+        dk[4] = kShell ? 0.5 * gyz : V{};
+        dk[5] = kShell ? 0.5 * gzx : V{};
+        V sk[6];
+        for (int l = 0; l < N; ++l) {
+            const double* s = st.stress.data() + 6 * (static_cast<std::size_t>(el[l]) * np + k);
+            for (int c = 0; c < 6; ++c) sk[c][l] = s[c];
+        }
+        p_old += C.wk[k] * layer_power_v(sk, dk);
+        for (int l = 0; l < live; ++l) {
+            double* d = W.D + 6 * ((j0 + l) * np + k);
+            for (int c = 0; c < 6; ++c) d[c] = dk[c][l];
+        }
+    }
+    V de{};
+    if (C.S.damped) {
+        V m{};
+        for (int i = 0; i < 4; ++i) {
+            V d[3];
+            for (int k = 0; k < 3; ++k) d[k] = pm[(i + 1) % 4][k] - pm[i][k];
+            m = vmax(m, vdot(d, d));
+        }
+        // courant(A / longest_side, M0, rho)
+        de = C.S.M0 > 0 && C.S.rho > 0 ? q.area / vsqrt(m) / std::sqrt(C.S.M0 / C.S.rho) : V{} + kInf;
+    }
+    for (int l = 0; l < live; ++l) {
+        const int j = j0 + l;
+        QuadMid& md = W.mid[j];
+        md.area = q.area[l];
+        md.bb = q.bb[l];
+        md.q[0] = m0[l];
+        md.q[1] = m1[l];
+        md.q[2] = q2[l];   // already with the Kirchhoff correction (header comment)
+        md.q[3] = q3[l];
+        md.q[4] = q4[l];
+        md.p_old = p_old[l];
+        if (C.S.damped)
+            for (int k = 0; k < np; ++k) W.dte[j * np + k] = de[l];
+    }
+    return -1;
+}
+
+// Pass 3 for the lanes j0 .. j0 + live - 1: resultants, hourglass and internal forces at
+// x(n+1), energies and the stable step. Returns the first failing element (its state and
+// that of the lanes after it untouched) or -1; with N > 1, -2 when some lane fails before
+// anything was written (the caller redoes the group lane by lane).
+template <bool kShell, int N>
+OCC_INLINE int quad_resultants(const KernelContext& ctx, const QuadConst& C, int begin, int j0, int live,
+                               const double* x, double dt, BlockState& st, QuadScratch& W) {
+    using V = typename QLanes<N>::type;
+    using Mk = typename QLanes<N>::mask;
+    const int np = C.np;
+    const double t = C.t;
+    const BlockSetup& S = C.S;
+    int el[N];
+    V p[4][3];
+    for (int l = 0; l < N; ++l) {
+        el[l] = begin + j0 + (l < live ? l : 0);
+        const std::int32_t* nd = ctx.block.nodes.data() + static_cast<std::size_t>(el[l]) * 4;
+        for (int i = 0; i < 4; ++i)
+            for (int k = 0; k < 3; ++k) p[i][k][l] = x[3 * nd[i] + k];
+    }
+    QuadV<V, Mk> q;
+    const Mk ok = quad_geometry_v(p, q);
+    V normal[3];
+    for (int l = 0; l < N; ++l) {
+        const double* nl = st.element_state.data() + static_cast<std::size_t>(el[l]) * C.es + (kShell ? 5 : 2);
+        for (int k = 0; k < 3; ++k) normal[k][l] = nl[k];
+    }
+    const Mk fail = ~ok | (q.negative_corners >= 2) | (vdot(q.e[2], normal) < 0);
+    for (int l = 0; l < live; ++l)
+        if (fail[l]) return N > 1 ? -2 : begin + j0 + l;
+
+    V N0{}, N1{}, N2{}, M0{}, M1{}, M2{}, Q0{}, Q1{}, p_new{}, Mavg{}, Mmax{}, rmax{};
+    for (int k = 0; k < np; ++k) {
+        V sk[6], dk[6], Mk_{}, rk{};
+        for (int l = 0; l < N; ++l) {
+            const int j = el[l] - begin;
+            const double* s = st.stress.data() + 6 * (static_cast<std::size_t>(el[l]) * np + k);
+            const double* d = W.D + 6 * (j * np + k);
+            for (int c = 0; c < 6; ++c) {
+                sk[c][l] = s[c];
+                dk[c][l] = d[c];
+            }
+            Mk_[l] = W.modulus[j * np + k];
+            rk[l] = W.ratio[j * np + k];
+        }
+        const double wk = C.wk[k], zk = C.zk[k];
+        N0 += wk * sk[0];
+        N1 += wk * sk[1];
+        N2 += wk * sk[3];
+        if constexpr (kShell) {
+            M0 += wk * zk * sk[0];
+            M1 += wk * zk * sk[1];
+            M2 += wk * zk * sk[3];
+            Q0 += wk * sk[5];
+            Q1 += wk * sk[4];
+        }
+        p_new += wk * layer_power_v(sk, dk);
+        Mavg += Mk_;
+        Mmax = vmax(Mmax, Mk_);
+        rmax = vmax(rmax, rk);
+    }
+    Mavg /= static_cast<double>(np);
+    Q0 *= kKappa;
+    Q1 *= kKappa;
+    V area{}, bb{}, p_old{}, mq[5], dte0{}, alpha{};
+    for (int l = 0; l < N; ++l) {
+        const QuadMid& m = W.mid[el[l] - begin];
+        area[l] = m.area;
+        bb[l] = m.bb;
+        p_old[l] = m.p_old;
+        for (int c = 0; c < 5; ++c) mq[c][l] = m.q[c];
+        dte0[l] = S.damped ? W.dte[(el[l] - begin) * np] : 0.0;
+        if (!ctx.block.rot_alpha.empty()) alpha[l] = ctx.block.rot_alpha[static_cast<std::size_t>(el[l])];
+    }
+    const V de = 0.5 * dt * area * (p_old + p_new);
+
+    // Hourglass stresses (element frame), rate form with the consistent modulus.
+    V H[5] = {};
+    V whg{};
+    constexpr int nh = kShell ? 5 : 2;
+    if (S.r_hg > 0) {
+        const V base = S.r_hg * Mavg * area * bb;
+        V k5[5];
+        k5[0] = k5[1] = base * t / 8;
+        k5[2] = base * kKappa * 0.5 * (1 - S.nu) * t * t * t * bb / 12;
+        k5[3] = k5[4] = base * t * t * t / 192;
+        for (int c = 0; c < nh; ++c) {
+            V old;
+            for (int l = 0; l < N; ++l) old[l] = st.element_state[static_cast<std::size_t>(el[l]) * C.es + c];
+            H[c] = old + dt * k5[c] * mq[c];
+            whg += 0.5 * (old + H[c]) * mq[c];
+        }
+    }
+
+    const V A = q.area;
+    V fg[4][3], mg[4][3];
+    for (int i = 0; i < 4; ++i) {
+        const V b1 = q.b1[i], b2 = q.b2[i], g = q.g[i];
+        V fl[3];
+        fl[0] = A * (N0 * b1 + N2 * b2) + g * H[0];
+        fl[1] = A * (N1 * b2 + N2 * b1) + g * H[1];
+        fl[2] = A * (Q0 * b1 + Q1 * b2) + g * H[2] + q.zg * (H[0] * b1 + H[1] * b2);
+        for (int c = 0; c < 3; ++c) fg[i][c] = fl[0] * q.e[0][c] + fl[1] * q.e[1][c] + fl[2] * q.e[2][c];
+        if constexpr (kShell) {
+            V ml[3];
+            ml[0] = A * (-M1 * b2 - M2 * b1 - 0.25 * Q1) + g * (H[3] - 0.5 * q.y[i] * H[2]);
+            ml[1] = A * (M0 * b1 + M2 * b2 + 0.25 * Q0) + g * (H[4] + 0.5 * q.x[i] * H[2]);
+            ml[2] = V{};   // no drilling stiffness (Belytschko-Tsay)
+            for (int c = 0; c < 3; ++c) mg[i][c] = ml[0] * q.e[0][c] + ml[1] * q.e[1][c] + ml[2] * q.e[2][c];
+        }
+    }
+    V in, a0, a1;
+    quad_bound_v(q, Mmax, S.nu, t, S.r_hg, kShell, in, a0, a1);
+    if (ctx.block.rot_alpha.empty()) alpha = vmax(V{} + t * t / 12, A / 8);   // element_alpha
+    const V w2 = kShell ? vmax(in, a0 + a1 / alpha) : in;
+    // bounded_step(w2, rho, rmax, dte0)
+    const V dtb = 2 / vsqrt(w2 / S.rho);
+    const V r = (rmax > 0) & (dte0 > 0) ? rmax * dte0 / dtb : V{};
+    const V damped_dt = r > 0 ? dtb * (vsqrt(1 + r * r) - r) : dtb;
+    const V step = (w2 > 0) & (S.rho > 0 ? ~Mk{} : Mk{}) ? damped_dt : V{} + kInf;
+
+    for (int l = 0; l < live; ++l) {
+        const auto e = static_cast<std::size_t>(el[l]);
+        double* es_e = st.element_state.data() + e * C.es;
+        for (int k = 0; k < 3; ++k) es_e[(kShell ? 5 : 2) + k] = q.e[2][k][l];
+        st.internal_energy[e] += de[l];
+        if (S.r_hg > 0) {
+            for (int c = 0; c < nh; ++c) es_e[c] = H[c][l];
+            st.hourglass_energy[e] += dt * whg[l];
+        }
+        double* f = st.force.data() + e * 12;
+        for (int i = 0; i < 4; ++i)
+            for (int c = 0; c < 3; ++c) f[3 * i + c] = fg[i][c][l];
+        if constexpr (kShell) {
+            double* mo = st.moment.data() + e * 12;
+            for (int i = 0; i < 4; ++i)
+                for (int c = 0; c < 3; ++c) mo[3 * i + c] = mg[i][c][l];
+        }
+        st.dt_crit[e] = step[l];
+    }
+    return -1;
+}
+
+template <bool kShell, int N>
+OCC_INLINE BatchResult quad_forces_lanes(const KernelContext& ctx, int begin, int end, const double* x,
+                                         const double* v, double dt, BlockState& st) {
+    QuadConst C{setup(ctx, kShell), 0, st.element_state_size, 0, {}, {}, kShell ? ctx.omega : nullptr};
+    C.np = C.S.layers;
+    C.t = C.S.t;
+    for (int k = 0; k < C.np; ++k) {
+        C.zk[k] = 0.5 * C.t * C.S.rule.zeta[k];
+        C.wk[k] = 0.5 * C.t * C.S.rule.weight[k];
+    }
+    const int np = C.np, ne = end - begin;
+    QuadScratch W;
 
     // ---- 1. rate of deformation at the mid-step geometry ----
-    for (int e = begin; e < end; ++e) {
-        const int j = e - begin;
-        const std::int32_t* nd = ctx.block.nodes.data() + static_cast<std::size_t>(e) * 4;
-        double pm[4][3];
-        const double* p[4];
-        for (int i = 0; i < 4; ++i) {
-            const double* xi = x + 3 * nd[i];
-            const double* vi = v + 3 * nd[i];
-            for (int k = 0; k < 3; ++k) pm[i][k] = xi[k] - 0.5 * dt * vi[k];
-            p[i] = pm[i];
-        }
-        Quad q;
-        if (!quad_geometry<false>(p, q)) return {e};
-        double vl[4][3], wl[4][3] = {};
-        for (int i = 0; i < 4; ++i) {
-            q.f.local(v + 3 * nd[i], vl[i]);
-            if (omega) q.f.local(omega + 3 * nd[i], wl[i]);
-        }
-        double dxx = 0, dyy = 0, dxy2 = 0, dzx = 0, dzy = 0;   // membrane, grad v_z
-        double kxx = 0, kyy = 0, kxy2 = 0, wx = 0, wy = 0;     // curvature rates, mean rotation rate
-        double q0 = 0, q1 = 0, q2 = 0, q3 = 0, q4 = 0;
-        for (int i = 0; i < 4; ++i) {
-            dxx += q.b1[i] * vl[i][0];
-            dyy += q.b2[i] * vl[i][1];
-            dxy2 += q.b2[i] * vl[i][0] + q.b1[i] * vl[i][1];
-            dzx += q.b1[i] * vl[i][2];
-            dzy += q.b2[i] * vl[i][2];
-            q0 += q.g[i] * vl[i][0];
-            q1 += q.g[i] * vl[i][1];
-            q2 += q.g[i] * (kShell ? vl[i][2] + 0.5 * (q.x[i] * wl[i][1] - q.y[i] * wl[i][0]) : vl[i][2]);
-            if constexpr (kShell) {
-                kxx += q.b1[i] * wl[i][1];
-                kyy -= q.b2[i] * wl[i][0];
-                kxy2 += q.b2[i] * wl[i][1] - q.b1[i] * wl[i][0];
-                wx += 0.25 * wl[i][0];
-                wy += 0.25 * wl[i][1];
-                q3 += q.g[i] * wl[i][0];
-                q4 += q.g[i] * wl[i][1];
-            }
-        }
-        Mid& m = mid[j];
-        m.area = q.area;
-        m.bb = q.bb;
-        m.q[0] = q0 + q.zg * dzx;   // rigid-link warping term (header comment)
-        m.q[1] = q1 + q.zg * dzy;
-        m.q[2] = q2;   // already with the Kirchhoff correction (below)
-        m.q[3] = q3;
-        m.q[4] = q4;
-        const double gzx = dzx + wy, gyz = dzy - wx;   // engineering transverse shears
-        const double* s = st.stress.data() + 6 * static_cast<std::size_t>(e) * np;
-        double* d = D + 6 * j * np;
-        double p_old = 0;
-        for (int k = 0; k < np; ++k) {
-            double* dk = d + 6 * k;
-            dk[0] = dxx + zk[k] * kxx;
-            dk[1] = dyy + zk[k] * kyy;
-            dk[2] = 0;
-            dk[3] = 0.5 * (dxy2 + zk[k] * kxy2);
-            dk[4] = kShell ? 0.5 * gyz : 0;
-            dk[5] = kShell ? 0.5 * gzx : 0;
-            p_old += wk[k] * layer_power(s + 6 * k, dk);
-        }
-        m.p_old = p_old;
-        if (S.damped) {
-            const double de = courant(q.area / longest_side<4>(p), S.M0, S.rho);
-            for (int k = 0; k < np; ++k) dte[j * np + k] = de;
-        }
+    for (int j0 = 0; j0 < ne; j0 += N) {
+        const int bad = quad_rates<kShell, N>(ctx, C, begin, j0, std::min(N, ne - j0), x, v, dt, st, W);
+        if (bad >= 0) return {bad};
     }
 
     // ---- 2. stresses ----
     PointBatch pb;
-    pb.n = (end - begin) * np;
+    pb.n = ne * np;
     pb.dt = dt;
     pb.mode = StressMode::PlaneStress;
-    pb.D = D;
-    pb.dt_element = S.damped ? dte : nullptr;
+    pb.D = W.D;
+    pb.dt_element = C.S.damped ? W.dte : nullptr;
     pb.stress = st.stress.data() + 6 * static_cast<std::size_t>(begin) * np;
-    pb.history = S.hist > 0 ? st.history.data() + static_cast<std::size_t>(begin) * np * S.hist : nullptr;
-    pb.modulus = modulus;
-    pb.damping_ratio = ratio;
+    pb.history = C.S.hist > 0 ? st.history.data() + static_cast<std::size_t>(begin) * np * C.S.hist : nullptr;
+    pb.modulus = W.modulus;
+    pb.damping_ratio = W.ratio;
     update_stress(ctx.material, ctx.functions, pb);
 
     // ---- 3. forces at x(n+1) ----
-    for (int e = begin; e < end; ++e) {
-        const int j = e - begin;
-        const Mid& m = mid[j];
-        const std::int32_t* nd = ctx.block.nodes.data() + static_cast<std::size_t>(e) * 4;
-        const double* p[4];
-        gather(x, nd, 4, p);
-        Quad q;
-        double* es_e = st.element_state.data() + static_cast<std::size_t>(e) * es;
-        double* normal = es_e + (kShell ? 5 : 2);
-        if (!quad_geometry<true>(p, q) || q.negative_corners >= 2 || dot3(q.f.e[2], normal) < 0) return {e};
-        std::copy(q.f.e[2], q.f.e[2] + 3, normal);
-
-        const double* s = st.stress.data() + 6 * static_cast<std::size_t>(e) * np;
-        const double* d = D + 6 * j * np;
-        double N0 = 0, N1 = 0, N2 = 0, M0 = 0, M1 = 0, M2 = 0, Q0 = 0, Q1 = 0, p_new = 0, Mavg = 0, Mmax = 0,
-               rmax = 0;
-        for (int k = 0; k < np; ++k) {
-            const double* sk = s + 6 * k;
-            N0 += wk[k] * sk[0];
-            N1 += wk[k] * sk[1];
-            N2 += wk[k] * sk[3];
-            if constexpr (kShell) {
-                M0 += wk[k] * zk[k] * sk[0];
-                M1 += wk[k] * zk[k] * sk[1];
-                M2 += wk[k] * zk[k] * sk[3];
-                Q0 += wk[k] * sk[5];
-                Q1 += wk[k] * sk[4];
-            }
-            p_new += wk[k] * layer_power(sk, d + 6 * k);
-            const double Mk = modulus[j * np + k];
-            Mavg += Mk;
-            Mmax = std::max(Mmax, Mk);
-            rmax = std::max(rmax, ratio[j * np + k]);
+    for (int j0 = 0; j0 < ne; j0 += N) {
+        const int live = std::min(N, ne - j0);
+        int bad = quad_resultants<kShell, N>(ctx, C, begin, j0, live, x, dt, st, W);
+        for (int l = 0; bad == -2 && l < live; ++l) {   // a failing lane: element by element
+            const int b1 = quad_resultants<kShell, 1>(ctx, C, begin, j0 + l, 1, x, dt, st, W);
+            if (b1 >= 0) return {b1};
+            if (l == live - 1) bad = -1;
         }
-        Mavg /= np;
-        Q0 *= kKappa;
-        Q1 *= kKappa;
-        st.internal_energy[static_cast<std::size_t>(e)] += 0.5 * dt * m.area * (m.p_old + p_new);
-
-        // Hourglass stresses (element frame), rate form with the consistent modulus.
-        double H[5] = {0, 0, 0, 0, 0};
-        if (S.r_hg > 0) {
-            const double base = S.r_hg * Mavg * m.area * m.bb;
-            double k5[5];
-            k5[0] = k5[1] = base * t / 8;
-            k5[2] = base * kKappa * 0.5 * (1 - S.nu) * t * t * t * m.bb / 12;
-            k5[3] = k5[4] = base * t * t * t / 192;
-            double w = 0;
-            const int nh = kShell ? 5 : 2;
-            for (int c = 0; c < nh; ++c) {
-                const double old = es_e[c];
-                es_e[c] = old + dt * k5[c] * m.q[c];
-                w += 0.5 * (old + es_e[c]) * m.q[c];
-                H[c] = es_e[c];
-            }
-            st.hourglass_energy[static_cast<std::size_t>(e)] += dt * w;
-        }
-
-        const double A = q.area;
-        double* f = st.force.data() + static_cast<std::size_t>(e) * 12;
-        double* mo = kShell ? st.moment.data() + static_cast<std::size_t>(e) * 12 : nullptr;
-        for (int i = 0; i < 4; ++i) {
-            const double b1 = q.b1[i], b2 = q.b2[i], g = q.g[i];
-            double fl[3];
-            fl[0] = A * (N0 * b1 + N2 * b2) + g * H[0];
-            fl[1] = A * (N1 * b2 + N2 * b1) + g * H[1];
-            fl[2] = A * (Q0 * b1 + Q1 * b2) + g * H[2] + q.zg * (H[0] * b1 + H[1] * b2);
-            q.f.global(fl, f + 3 * i);
-            if constexpr (kShell) {
-                double ml[3];
-                ml[0] = A * (-M1 * b2 - M2 * b1 - 0.25 * Q1) + g * (H[3] - 0.5 * q.y[i] * H[2]);
-                ml[1] = A * (M0 * b1 + M2 * b2 + 0.25 * Q0) + g * (H[4] + 0.5 * q.x[i] * H[2]);
-                ml[2] = 0;   // no drilling stiffness (Belytschko-Tsay)
-                q.f.global(ml, mo + 3 * i);
-            }
-        }
-        const QuadBound qb = quad_bound(q, Mmax, S.nu, t, S.r_hg, kShell);
-        const double w2 = kShell ? std::max(qb.in, qb.out(element_alpha(ctx, e, t, A))) : qb.in;
-        st.dt_crit[static_cast<std::size_t>(e)] = bounded_step(w2, S.rho, rmax, S.damped ? dte[j * np] : 0);
+        if (bad >= 0) return {bad};
     }
     return {};
 }
 
+__attribute__((target("avx2"))) BatchResult quad_forces_avx2(bool shell, const KernelContext& ctx, int begin, int end,
+                                                             const double* x, const double* v, double dt,
+                                                             BlockState& st) {
+    return shell ? quad_forces_lanes<true, 4>(ctx, begin, end, x, v, dt, st)
+                 : quad_forces_lanes<false, 4>(ctx, begin, end, x, v, dt, st);
+}
+BatchResult quad_forces_sse2(bool shell, const KernelContext& ctx, int begin, int end, const double* x,
+                             const double* v, double dt, BlockState& st) {
+    return shell ? quad_forces_lanes<true, 2>(ctx, begin, end, x, v, dt, st)
+                 : quad_forces_lanes<false, 2>(ctx, begin, end, x, v, dt, st);
+}
+bool cpu_has_avx2() {
+    static const bool yes = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx2") != 0;
+    }();
+    return yes;
+}
+template <bool kShell>
+BatchResult quad_forces(const KernelContext& ctx, int begin, int end, const double* x, const double* v, double dt,
+                        BlockState& st) {
+    return cpu_has_avx2() ? quad_forces_avx2(kShell, ctx, begin, end, x, v, dt, st)
+                          : quad_forces_sse2(kShell, ctx, begin, end, x, v, dt, st);
+}
+#undef OCC_INLINE
 // ---------------------------------------------------------------------------------------------
 // Triangles: SHELL3 (kShell) and MEM3.
 template <bool kShell>
