@@ -1,6 +1,8 @@
 #pragma once
 // Shared by the solid-element tests: a deterministic random sequence (the tests must not depend
 // on a library's RNG) and the materials they use.
+#include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "solver/fe/material.hpp"
@@ -41,6 +43,18 @@ inline fe::Material mooney_rivlin(double A, double B, double nu, double rho) {
     m.nu = nu;
     m.E = 4 * (A + B) * (1 + nu);
     return m;
+}
+
+// Principal Cauchy stresses of W = A (I1 - 3) + B (I2 - 3) + C (I3^-2 - 1) + D (I3 - 1)^2
+// (thesis eq. B.23-B.28) for F = diag(l1, l2, l2): sigma_i = 2 / J [(W1 + I1 W2) l_i^2 - W2 l_i^4
+// + I3 W3], written here from the strain energy, independently of the material kernel.
+inline std::array<double, 2> mr_principal(double A, double B, double nu, double l1, double l2) {
+    const double C = 0.5 * A + B, Dp = (A * (5 * nu - 2) + B * (11 * nu - 5)) / (2 * (1 - 2 * nu));
+    const double c1 = l1 * l1, c2 = l2 * l2;
+    const double I1 = c1 + 2 * c2, I3 = c1 * c2 * c2, J = std::sqrt(I3);
+    const double W3 = -2 * C / (I3 * I3 * I3) + 2 * Dp * (I3 - 1);
+    auto s = [&](double c) { return 2 / J * ((A + I1 * B) * c - B * c * c + I3 * W3); };
+    return {s(c1), s(c2)};
 }
 
 }  // namespace occ_test::solid

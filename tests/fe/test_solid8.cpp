@@ -39,6 +39,7 @@ const std::vector<FunctionXY> kNoFunctions;
 using occ_test::solid::isolin;
 using occ_test::solid::mooney_rivlin;
 using occ_test::solid::Rng;
+using occ_test::solid::mr_principal;
 constexpr double kPi = 3.14159265358979323846;
 
 
@@ -754,22 +755,6 @@ TEST(Solid8, CantileverLargeDeflectionAgainstCalculix) {
 // ------------------------------------------------------------------------------------------
 // Nearly incompressible MOONEY_RIVLIN (NU = 0.4985, close to the B.30 limit) on the
 // selective-reduced hexahedron (stretch path: F-bar, polar decomposition, U to the material).
-namespace {
-
-
-// Principal Cauchy stresses of W = A (I1 - 3) + B (I2 - 3) + C (I3^-2 - 1) + D (I3 - 1)^2
-// (thesis eq. B.23-B.28) for F = diag(l1, l2, l2): sigma_i = 2 / J [(W1 + I1 W2) l_i^2 - W2 l_i^4
-// + I3 W3], written here from the strain energy, independently of the material kernel.
-std::array<double, 2> mr_principal(double A, double B, double nu, double l1, double l2) {
-    const double C = 0.5 * A + B, Dp = (A * (5 * nu - 2) + B * (11 * nu - 5)) / (2 * (1 - 2 * nu));
-    const double c1 = l1 * l1, c2 = l2 * l2;
-    const double I1 = c1 + 2 * c2, I3 = c1 * c2 * c2, J = std::sqrt(I3);
-    const double W3 = -2 * C / (I3 * I3 * I3) + 2 * Dp * (I3 - 1);
-    auto s = [&](double c) { return 2 / J * ((A + I1 * B) * c - B * c * c + I3 * W3); };
-    return {s(c1), s(c2)};
-}
-
-}  // namespace
 
 // Uniaxial tension of one element to a stretch of 1.5: symmetry rollers on the x = 0, y = 0,
 // z = 0 faces, the x = h face pulled slowly (lateral faces free, light damping), so the

@@ -22,12 +22,16 @@
 #include "solver/model/compile.hpp"
 #include "solver/model/summary.hpp"
 #include "solver/simulation.hpp"
+#include "solver/hybrid_run.hpp"
 #include "support/verification.hpp"
 
 namespace fs = std::filesystem;
 using namespace occ::solver;
 
 namespace {
+
+using occ_test::HybridRun;
+using occ_test::TempDeck;
 
 struct Bar {
     int nx = 6, ny = 1, nz = 1;
@@ -82,17 +86,6 @@ std::string bar_deck(const Bar& b, double v0, double h, double t_end, const std:
     return o.str();
 }
 
-struct TempDeck {
-    fs::path dir;
-    std::string path;
-    explicit TempDeck(const std::string& text, const std::string& name = "deck.xml") {
-        dir = fs::temp_directory_path() / ("occ_fe_" + std::to_string(::getpid()) + "_" + occ_test::current_test());
-        fs::create_directories(dir);
-        path = (dir / name).string();
-        std::ofstream(path) << text;
-    }
-    ~TempDeck() { fs::remove_all(dir); }
-};
 
 double bar_mass(const Bar& b) { return b.density * b.lx * b.ly * b.lz; }
 
@@ -109,29 +102,6 @@ Vec3 total_momentum(const Model& m, const mb::MbState& mb, const fe::FeState& fe
     return p;
 }
 
-// The run loop of solver/simulation.cpp, kept here to look at the state between steps.
-struct HybridRun {
-    Model model;
-    mb::MbState mb;
-    mb::RestraintState rs;
-    fe::FeState fe;
-    Coupling c;
-    explicit HybridRun(const std::string& path, int threads = 1) : model(compile_file(path)) {
-        mb::init(model, mb);
-        mb::init_restraints(model, mb, rs);
-        fe.threads = threads;
-        fe::init(model.fe, model.functions, fe);
-        init_coupling(model, mb, fe, c, model.control.time_step);
-    }
-    void step() {
-        const double h = model.control.time_step;
-        mb::clear_loads(mb);
-        apply_support_loads(model, mb, c);
-        mb::step_with_restraints(model, mb, rs, h);
-        advance_fe(model, mb, fe, c, h);
-        ASSERT_FALSE(fe.failed) << fe.failure;
-    }
-};
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 #include "solver/fe/mesh_tools.hpp"
 #include "solver/mb/multibody.hpp"
 #include "solver/model/summary.hpp"
+#include "solver/hybrid_run.hpp"
 #include "support/verification.hpp"
 #include "test_deck_util.hpp"
 
@@ -275,26 +276,6 @@ std::string spring_deck() {
     return o.str();
 }
 
-// The run loop of solver/simulation.cpp (as tests/solver/test_fe_coupling.cpp's HybridRun).
-struct Hybrid {
-    Model model;
-    mb::MbState mb;
-    fe::FeState fe;
-    Coupling c;
-    explicit Hybrid(Model m) : model(std::move(m)) {
-        mb::init(model, mb);
-        fe::init(model.fe, model.functions, fe);
-        init_coupling(model, mb, fe, c, model.control.time_step);
-    }
-    void step() {
-        const double h = model.control.time_step;
-        mb::clear_loads(mb);
-        apply_support_loads(model, mb, c);
-        mb::step(model, mb, h);
-        advance_fe(model, mb, fe, c, h);
-        ASSERT_FALSE(fe.failed) << fe.failure;
-    }
-};
 
 }  // namespace
 
@@ -312,7 +293,7 @@ struct Hybrid {
 // kinetic energy is of the mid-step velocities (t + dt/2), the internal of t + dt, a stagger of
 // order omega dt / 2 = 0.4 % of the energy that halves with the step (measured), not a drift.
 TEST(FeRigidElement, MassOnElasticBarHasTheSpringMassFrequency) {
-    Hybrid r(model_of(spring_deck(), "spring"));
+    occ_test::HybridRun r(model_of(spring_deck(), "spring"));
     ASSERT_EQ(r.model.fe.rigid_elements.size(), 1u);
     const fe::RigidElement& re = r.model.fe.rigid_elements[0];
     ASSERT_TRUE(re.free);
@@ -388,7 +369,7 @@ TEST(FeRigidElement, SupportedNodeTakesTheRigidElementOntoItsBody) {
     replace("      <RIGID_ELEMENT NAME=\"Mass_rig\"",
             "      <GROUP_FE NAME=\"Root_grp\" NODE_LIST=\"" + layers + "\"/>\n"
             "      <RIGID_ELEMENT NAME=\"Root_rig\" GROUP_LIST=\"Root_grp\"/>\n      <RIGID_ELEMENT NAME=\"Mass_rig\"");
-    Hybrid r(model_of(deck, "onbody"));
+    occ_test::HybridRun r(model_of(deck, "onbody"));
     const Model& m = r.model;
     ASSERT_EQ(m.fe.rigid_elements.size(), 2u);
     const fe::RigidElement& on = m.fe.rigid_elements[0];
@@ -435,7 +416,7 @@ TEST(FeRigidElement, SettlesToTheStaticElongation) {
     std::string deck = spring_deck();
     deck.insert(deck.find("    <FE_MODEL"), "    <INITIAL.FE_MODEL FE_MODEL=\"Bar\" SETTLE_TIME=\"1\"/>\n");
     deck += occ::solver::testing::constant("G", g) + "  <LOAD.SYSTEM_ACC NAME=\"Pull\" AX_FUNC=\"G\" SYSTEM_LIST=\"Sys\"/>\n";
-    Hybrid r(model_of(deck, "settle"));
+    occ_test::HybridRun r(model_of(deck, "settle"));
     occ::solver::settle(r.model, r.mb, r.fe, r.c);
     const double m_bar = kRhoBar * kL * kA * kA, M = kRhoBlock * (kL / kBar * kBlock) * kA * kA;
     const double expected = g * kL * (M + m_bar / 2) / (kE * kA * kA);

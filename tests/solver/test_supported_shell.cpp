@@ -16,6 +16,7 @@
 #include "solver/mb/multibody.hpp"
 #include "solver/mb/restraints.hpp"
 #include "solver/model/compile.hpp"
+#include "solver/hybrid_run.hpp"
 #include "support/verification.hpp"
 
 namespace fs = std::filesystem;
@@ -23,17 +24,9 @@ using namespace occ::solver;
 
 namespace {
 
-struct TempDeck {
-    fs::path dir;
-    std::string path;
-    explicit TempDeck(const std::string& text, const std::string& name = "deck.xml") {
-        dir = fs::temp_directory_path() / ("occ_shs_" + std::to_string(::getpid()) + "_" + occ_test::current_test());
-        fs::create_directories(dir);
-        path = (dir / name).string();
-        std::ofstream(path) << text;
-    }
-    ~TempDeck() { fs::remove_all(dir); }
-};
+using occ_test::HybridRun;
+using occ_test::TempDeck;
+
 
 // A flat nx x ny mesh of QUAD4 in the plane z = z0 from (x0, y0), SHELL4 ISOLIN; node id
 // 1 + i + (nx + 1) j. `supports` is the SUPPORT line(s), `body` the bodies and joints.
@@ -62,28 +55,6 @@ std::string plate_deck(int nx, int ny, double lx, double ly, double x0, double y
     return o.str();
 }
 
-// The run loop of solver/simulation.cpp (as in test_fe_coupling.cpp).
-struct HybridRun {
-    Model model;
-    mb::MbState mb;
-    mb::RestraintState rs;
-    fe::FeState fe;
-    Coupling c;
-    explicit HybridRun(const std::string& path) : model(compile_file(path)) {
-        mb::init(model, mb);
-        mb::init_restraints(model, mb, rs);
-        fe::init(model.fe, model.functions, fe);
-        init_coupling(model, mb, fe, c, model.control.time_step);
-    }
-    int step() {
-        const double h = model.control.time_step;
-        mb::clear_loads(mb);
-        apply_support_loads(model, mb, c);
-        mb::step_with_restraints(model, mb, rs, h);
-        const int k = advance_fe(model, mb, fe, c, h).cycles_max;
-        return k;
-    }
-};
 
 Vec3 node_x(const std::vector<double>& x, int n) {
     return {x[3 * static_cast<std::size_t>(n)], x[3 * static_cast<std::size_t>(n) + 1], x[3 * static_cast<std::size_t>(n) + 2]};
