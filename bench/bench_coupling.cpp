@@ -63,7 +63,7 @@ void run(benchmark::State& bs, int cycles_per_step) {
     fe::init(m.fe, m.functions, fes);
     // Below REDUCTION_FACTOR x the stable step with a margin, so that the stable step shrinking
     // a little as the block deforms does not add a cycle (the coupling never runs an unstable step).
-    const double dt_fe = 0.75 * fes.dt_stable;
+    const double dt_fe = 0.85 * fes.dt_stable;   // 0.85 / 0.9: 5.5 % of margin
     const double h = dt_fe * cycles_per_step;
     m.control.time_step = h;
     Coupling c;
