@@ -526,6 +526,4 @@ TEST(FeCoupling, EachFeModelRunsItsOwnStep) {
     occ_test::record(occ_test::current_test(), "soft bar alone vs beside a stiff one (max node difference)", worst, 0.0,
                      "m");
     EXPECT_EQ(worst, 0.0);
-    occ_test::record(occ_test::current_test() + ".cycles", "stiff / soft FE cycles per step",
-                     static_cast<double>(stiff_cycles) / soft_cycles, 1e9, "ratio");
 }
