@@ -713,6 +713,24 @@ void eigen_sym3(const double* a, double* w, double* v) {
     double scale, is;
     if (!power_of_two_scale(a, scale, is)) return identity(0);
     const double b00 = a[0] * is, b11 = a[1] * is, b22 = a[2] * is, b01 = a[3] * is, b12 = a[4] * is, b02 = a[5] * is;
+    // The entries and the axes of a diagonal matrix, exactly.
+    auto diagonal = [&] {
+        int idx[3] = {0, 1, 2};
+        const double d[3] = {a[0], a[1], a[2]};
+        std::sort(idx, idx + 3, [&](int x, int y) { return d[x] < d[y]; });
+        for (int k = 0; k < 3; ++k) {
+            w[k] = d[idx[k]];
+            for (int i = 0; i < 3; ++i) v[3 * k + i] = i == idx[k] ? 1.0 : 0.0;
+        }
+        // right-handed: an odd permutation of the axes (an odd number of inversions) turns the last vector
+        const int inversions = (idx[0] > idx[1]) + (idx[0] > idx[2]) + (idx[1] > idx[2]);
+        if (inversions % 2 == 1)
+            for (int i = 6; i < 9; ++i) v[i] = -v[i];
+    };
+    // Diagonal (an undeformed or axis-aligned element: common). The general path below would
+    // meet rows of B - l 1 that are all zero when two entries differ by an ulp (a FOAM element
+    // at rest beside a moving one gave NaN).
+    if (b01 == 0 && b12 == 0 && b02 == 0) return diagonal();
     Roots r;
     if (!trig_roots(b00, b11, b22, b01, b12, b02, r)) return identity(r.q * scale);
     // The root farther from the middle one is separated by at least 1.5 p from both others:
@@ -738,6 +756,9 @@ void eigen_sym3(const double* a, double* w, double* v) {
             best = k;
         }
     }
+    // All rows of B - l 1 parallel within round-off: B is l 1 up to rounding (the roots were
+    // not told apart); its diagonal is then as good as any answer.
+    if (!(best_n > 0)) return diagonal();
     const double inv = 1 / std::sqrt(best_n);
     const double va[3] = {c[best][0] * inv, c[best][1] * inv, c[best][2] * inv};
     // An orthonormal basis (u, t) of the plane normal to va (Eberly 2014).

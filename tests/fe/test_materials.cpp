@@ -93,6 +93,14 @@ TEST(MaterialEigen, ClosedFormAgainstEigen) {
                               Eigen::Vector3d(3, 3, 3), Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1e-8, 1, 1)})
         cases.push_back(to_voigt(Q * d.asDiagonal() * Q.transpose()));
     cases.push_back({2, 3, 4, 0, 0, 0});
+    // Diagonal with entries an ulp apart: the stretch of an element at rest beside a moving one
+    // (polar decomposition of F = 1 + rounding). The cross products of B - l 1 all vanished and
+    // gave NaN before diagonal matrices took their own exact path.
+    const double ulp = std::ldexp(1.0, -52);
+    for (const V6& d : {V6{1, 1 + ulp, 1 + ulp, 0, 0, 0}, V6{1 + ulp, 1, 1 + ulp, 0, 0, 0}, V6{1 + ulp, 1 + ulp, 1, 0, 0, 0},
+                        V6{1, 1, 1 + ulp, 0, 0, 0}, V6{1 + 2 * ulp, 1 + ulp, 1, 0, 0, 0}, V6{3, 1, 2, 0, 0, 0},
+                        V6{1, 1 + ulp, 1 + ulp, 1e-300, 0, 0}})
+        cases.push_back(d);
     double worst = 0;
     for (const V6& a : cases) {
         double w[3], v[9];
@@ -107,6 +115,7 @@ TEST(MaterialEigen, ClosedFormAgainstEigen) {
         double values = 0;
         for (int k = 0; k < 3; ++k) values = std::max(values, std::abs(w[k] - ref.eigenvalues()(k)) / scale);
         worst = std::max({worst, recon, ortho, values});
+        EXPECT_TRUE(std::isfinite(recon + ortho + values)) << a[0] << " " << a[1] << " " << a[2];
         EXPECT_GT(V.determinant(), 0);
     }
     occ_test::record(occ_test::current_test(), "max reconstruction / orthogonality / eigenvalue error", worst, 1e-13,
