@@ -122,22 +122,32 @@ void init_ranges(const FeModel& fe, FeState& st) {
     ranges(st.batch_block.size(), model_of_batch, &FeModelRange::batch_begin, &FeModelRange::batch_end);
 }
 
-// Each model's smallest step, and the smallest of all, from the batches' last values.
-void update_stable_steps(FeState& st) {
+// The smallest step of FE model `model` (all: -1) from its batches' last values, then the
+// smallest of all models (only the updated model's batches are scanned: a small stiff model
+// that cycles often does not rescan a large soft one).
+void update_stable_steps(FeState& st, int model) {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    st.dt_stable = inf;
-    for (FeModelRange& r : st.ranges) {
+    for (std::size_t m = 0; m < st.ranges.size(); ++m) {
+        if (model >= 0 && static_cast<int>(m) != model) continue;
+        FeModelRange& r = st.ranges[m];
         r.dt_stable = inf;
+        r.dt_block = r.dt_element = -1;
         for (int i = r.batch_begin; i < r.batch_end; ++i) {
             const auto k = static_cast<std::size_t>(i);
-            r.dt_stable = std::min(r.dt_stable, st.batch_dt[k]);
-            if (st.batch_dt[k] < st.dt_stable) {
-                st.dt_stable = st.batch_dt[k];
-                st.dt_stable_block = st.batch_block[k];
-                st.dt_stable_element = st.batch_dt_element[k];
+            if (st.batch_dt[k] < r.dt_stable) {
+                r.dt_stable = st.batch_dt[k];
+                r.dt_block = st.batch_block[k];
+                r.dt_element = st.batch_dt_element[k];
             }
         }
     }
+    st.dt_stable = inf;
+    for (const FeModelRange& r : st.ranges)
+        if (r.dt_stable < st.dt_stable) {
+            st.dt_stable = r.dt_stable;
+            st.dt_stable_block = r.dt_block;
+            st.dt_stable_element = r.dt_element;
+        }
 }
 
 }  // namespace
@@ -220,7 +230,7 @@ void init(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
             }
         }
     }
-    update_stable_steps(st);
+    update_stable_steps(st, -1);
 }
 
 void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& st, double dt, int model) {
@@ -261,41 +271,31 @@ void update_forces(const FeModel& fe, const std::vector<FunctionXY>& functions, 
             st.failure = "inverted (its volume became zero or negative)";
         }
     }
-    update_stable_steps(st);
+    update_stable_steps(st, model);
     // Assembly by node, in the fixed slot order.
     const std::int64_t n0 = range.node_begin, n = range.node_end;
     bool finite = true;
 #pragma omp parallel for schedule(static) num_threads(std::max(1, st.threads)) if (st.threads > 1) reduction(&& : finite)
     for (std::int64_t i = n0; i < n; ++i) {
-        double f0 = 0, f1 = 0, f2 = 0;
-        for (std::int32_t s = st.assembly_first[static_cast<std::size_t>(i)]; s < st.assembly_first[static_cast<std::size_t>(i) + 1]; ++s) {
-            const double* f = st.blocks[static_cast<std::size_t>(st.assembly_block[static_cast<std::size_t>(s)])].force.data() +
-                              st.assembly_offset[static_cast<std::size_t>(s)];
-            f0 += f[0];
-            f1 += f[1];
-            f2 += f[2];
-        }
-        double* out = st.f_int.data() + 3 * i;
-        out[0] = f0;
-        out[1] = f1;
-        out[2] = f2;
-        finite = finite && std::isfinite(f0 + f1 + f2);
-        if (st.moment_int.empty()) continue;
-        // Shell moments through the same slots (blocks without rotations leave `moment` empty).
-        double m0 = 0, m1 = 0, m2 = 0;
-        for (std::int32_t s = st.assembly_first[static_cast<std::size_t>(i)]; s < st.assembly_first[static_cast<std::size_t>(i) + 1]; ++s) {
-            const auto& mom = st.blocks[static_cast<std::size_t>(st.assembly_block[static_cast<std::size_t>(s)])].moment;
-            if (mom.empty()) continue;
-            const double* mm = mom.data() + st.assembly_offset[static_cast<std::size_t>(s)];
-            m0 += mm[0];
-            m1 += mm[1];
-            m2 += mm[2];
-        }
-        double* mo = st.moment_int.data() + 3 * i;
-        mo[0] = m0;
-        mo[1] = m1;
-        mo[2] = m2;
-        finite = finite && std::isfinite(m0 + m1 + m2);
+        // node i's sum over its element slots, in the slots' fixed order
+        auto assemble = [&](std::vector<double> BlockState::*field, double* out) {
+            double a0 = 0, a1 = 0, a2 = 0;
+            for (std::int32_t s = st.assembly_first[static_cast<std::size_t>(i)]; s < st.assembly_first[static_cast<std::size_t>(i) + 1]; ++s) {
+                const std::vector<double>& v = st.blocks[static_cast<std::size_t>(st.assembly_block[static_cast<std::size_t>(s)])].*field;
+                if (v.empty()) continue;   // blocks without rotations have no moments
+                const double* f = v.data() + st.assembly_offset[static_cast<std::size_t>(s)];
+                a0 += f[0];
+                a1 += f[1];
+                a2 += f[2];
+            }
+            out[0] = a0;
+            out[1] = a1;
+            out[2] = a2;
+            return std::isfinite(a0 + a1 + a2);
+        };
+        finite = assemble(&BlockState::force, st.f_int.data() + 3 * i) && finite;
+        // Shell moments through the same slots.
+        if (!st.moment_int.empty()) finite = assemble(&BlockState::moment, st.moment_int.data() + 3 * i) && finite;
     }
     if (!finite && !st.failed) {
         for (std::int64_t i = n0; i < n; ++i)

@@ -42,6 +42,7 @@ struct FeModelRange {
     int node_begin = 0, node_end = 0;
     int batch_begin = 0, batch_end = 0;
     double dt_stable = 0;              // its smallest element step of its last force evaluation
+    int dt_block = -1, dt_element = -1;   // where it is
 };
 
 struct FeState {

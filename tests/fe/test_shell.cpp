@@ -237,7 +237,9 @@ TEST_P(RigidRotation, NoSpuriousStress) {
     ASSERT_EQ(evaluate(m, bs, x, v, rot ? &omega : nullptr, dt), -1);
     const fe::BlockState ref = bs;
     ASSERT_GT(max_abs(ref.stress), 0);
-    if (quad) ASSERT_GT(max_abs(ref.element_state), 0);
+    if (quad) {
+        ASSERT_GT(max_abs(ref.element_state), 0);
+    }
 
     const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, 3).normalized(), c(0.05, 0.04, 0.0);
     const int steps = 200;
@@ -612,7 +614,9 @@ TEST(MembraneIsoten, CarriesNoCompression) {
                 std::string(fe::formulation_name(f)) + (sign < 0 ? " compression stress" : " tension error"), smax,
                 1e-12, "relative to E eps");
             EXPECT_LT(smax, 1e-12) << fe::formulation_name(f) << " sign " << sign;
-            if (sign < 0) EXPECT_LT(max_abs(bs.force), 1e-12 * sxx * 0.001 * 0.03);
+            if (sign < 0) {
+                EXPECT_LT(max_abs(bs.force), 1e-12 * sxx * 0.001 * 0.03);
+            }
         }
     }
 }
