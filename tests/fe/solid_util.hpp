@@ -5,6 +5,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include <Eigen/Dense>
+#include <vector>
+
+#include "solver/fe/elements.hpp"
+#include "solver/fe/fe_model.hpp"
 #include "solver/fe/material.hpp"
 
 namespace occ_test::solid {
@@ -55,6 +60,20 @@ inline std::array<double, 2> mr_principal(double A, double B, double nu, double 
     const double W3 = -2 * C / (I3 * I3 * I3) + 2 * Dp * (I3 - 1);
     auto s = [&](double c) { return 2 / J * ((A + I1 * B) * c - B * c * c + I3 * W3); };
     return {s(c1), s(c2)};
+}
+
+// Moves every node of `m` to F X0 over one step dt (x and v: positions and the velocities that
+// get there) and evaluates element 0 of the kernel context; returns its inverted index (-1: none).
+inline int deform_element_to(const fe::FeModel& m, const fe::KernelContext& ctx, fe::BlockState& bs,
+                             std::vector<double>& x, std::vector<double>& v, const Eigen::Matrix3d& F, double dt) {
+    for (int i = 0; i < m.node_count(); ++i) {
+        const Eigen::Vector3d p = F * Eigen::Vector3d(m.x0[3 * i], m.x0[3 * i + 1], m.x0[3 * i + 2]);
+        for (int k = 0; k < 3; ++k) {
+            v[3 * i + k] = (p(k) - x[3 * i + k]) / dt;
+            x[3 * i + k] = p(k);
+        }
+    }
+    return fe::element_forces(ctx, 0, 1, x.data(), v.data(), dt, bs).inverted;
 }
 
 }  // namespace occ_test::solid

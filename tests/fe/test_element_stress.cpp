@@ -211,19 +211,9 @@ TEST_P(ElementStressFrame, StretchedThenRotatedBlockGivesTheRotatedTensor) {
     const fe::KernelContext ctx = fe::kernel_context(model, functions, 0);
     fe::BlockState bs;
     fe::init_block_state(ctx, model.x0.data(), bs);
-    const int n = model.node_count();
     std::vector<double> x = model.x0, v(x.size());
     const double dt = 1e-4;
-    auto move_to = [&](const Mat3& F) {
-        for (int i = 0; i < n; ++i) {
-            const Vec3 p = F * Vec3(model.x0[3 * i], model.x0[3 * i + 1], model.x0[3 * i + 2]);
-            for (int k = 0; k < 3; ++k) {
-                v[3 * i + k] = (p(k) - x[3 * i + k]) / dt;
-                x[3 * i + k] = p(k);
-            }
-        }
-        return fe::element_forces(ctx, 0, 1, x.data(), v.data(), dt, bs).inverted;
-    };
+    auto move_to = [&](const Mat3& F) { return occ_test::solid::deform_element_to(model, ctx, bs, x, v, F, dt); };
     const Mat3 U = Eigen::Vector3d(l1, l2, l2).asDiagonal();
     for (int s = 1; s <= 200; ++s) {
         const double a = s / 200.0;

@@ -865,20 +865,10 @@ TEST_P(PolarRotationTest, StretchedRubberRotatesObjectively) {
     const fe::KernelContext ctx = fe::kernel_context(model, kNoFunctions, 0);
     fe::BlockState bs;
     fe::init_block_state(ctx, model.x0.data(), bs);
-    const int n = model.node_count();
     Mat3 F1;
     F1 << 1.2, 0.1, 0.0, -0.05, 0.9, 0.08, 0.02, 0.0, 0.95;
     std::vector<double> x = model.x0, v(x.size());
-    auto move_to = [&](const Mat3& F, double dt) {
-        for (int i = 0; i < n; ++i) {
-            const Vec3 p = F * Vec3(model.x0[3 * i], model.x0[3 * i + 1], model.x0[3 * i + 2]);
-            for (int k = 0; k < 3; ++k) {
-                v[3 * i + k] = (p(k) - x[3 * i + k]) / dt;
-                x[3 * i + k] = p(k);
-            }
-        }
-        return fe::element_forces(ctx, 0, 1, x.data(), v.data(), dt, bs).inverted;
-    };
+    auto move_to = [&](const Mat3& F, double dt) { return occ_test::solid::deform_element_to(model, ctx, bs, x, v, F, dt); };
     const double dt = 1e-4;
     for (int s = 1; s <= 100; ++s) ASSERT_EQ(move_to(Mat3::Identity() + (F1 - Mat3::Identity()) * (s / 100.0), dt), -1);
     const std::vector<double> f1 = bs.force, s1 = bs.stress;
