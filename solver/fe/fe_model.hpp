@@ -35,6 +35,10 @@ struct Property {
     double hourglass = 0.1;      // HOURGLASS_PAR
     int thickness_points = 3;    // SHELL* INT_POINT
     bool full_integration = false;   // SOLID8 FULL_INT
+    // SOLID8 bulk viscosity (solids only): q = rho l |tr D| (quadratic l |tr D| + linear c) in
+    // compression (von Neumann & Richtmyer 1950; the LS-DYNA defaults 1.5 and 0.06)
+    double bulk_quadratic = 1.5;     // BULK_VISC_QUAD
+    double bulk_linear = 0.06;       // BULK_VISC_LIN
 };
 
 struct Part {

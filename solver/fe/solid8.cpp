@@ -373,12 +373,40 @@ OCC_INLINE T omega2_rho_hex(const T G[2], T M, T mu, double kappa, T hg) {
     const T lam = vmax(M - 2 * mu, T{} * 0);
     return 8 * (lam * G[0] + 2 * mu * G[1] + kappa * M * G[0] * hg);
 }
-// dt_e = 2 / omega, then B.22 with the ratio beta / dt_courant the material returned.
-inline double bounded_step(double w2rho, double density, double ratio, double dt_courant) {
+// dt_e = 2 / omega, then B.22 with the ratio beta / dt_courant the material returned; beta_q
+// (s) is the bulk viscosity's stiffness-proportional equivalent (bulk_viscosity), whose ratio at
+// omega is beta_q omega / 2 = beta_q / dt_e (with the one-dimensional omega = 2 c / l this is
+// the LS-DYNA step l / (Q + sqrt(Q^2 + c^2)), theory manual section 18.3).
+inline double bounded_step(double w2rho, double density, double ratio, double dt_courant, double beta_q = 0) {
     if (!(w2rho > 0) || !(density > 0)) return kInf;
     const double dte = 2 / std::sqrt(w2rho / density);
-    const double r = ratio > 0 && dt_courant > 0 ? ratio * dt_courant / dte : 0;
+    const double r = ((ratio > 0 && dt_courant > 0 ? ratio * dt_courant : 0) + beta_q) / dte;
     return r > 0 ? dte * (std::sqrt(1 + r * r) - r) : dte;
+}
+
+// The eight-point element's mean dilatation (B-bar for rate materials, F-bar for stretch
+// ones: Hughes 1980; de Souza Neto et al. 1996) is there against volumetric locking of nearly
+// incompressible solids. FOAM has no Poisson coupling, so it cannot lock, and it takes the
+// plain displacement element: a conforming Galerkin discretization, whose stiffness is the
+// continuum's second variation restricted to the mesh, so it stays stable wherever the
+// material is (F-bar hexahedra fold spuriously in a foam block crushed past 75 %, while the
+// material stays strongly elliptic to 89 %: docs/theory-fe.md section 9).
+inline bool uses_mean_dilatation(const Material& m) { return m.kind != MaterialKind::Foam; }
+
+// Bulk viscosity (von Neumann & Richtmyer 1950; Wilkins 1980; LS-DYNA theory manual 18.3): in
+// compression, tr D < 0, the pressure q = rho l |tr D| (C_quad l |tr D| + C_lin c) is added to
+// the element's pressure (not to its stored stress). A compaction front in a foam's plateau,
+// or any shock, then spreads over a few elements, and the energy the front dissipates becomes
+// heat (counted in the internal energy) instead of ringing that throws elements from the
+// plateau into densification within one step (docs/theory-fe.md section 9). rho = rho0 / J,
+// and c^2 = M / rho0 with M referred to the reference density (as the step bound uses it).
+// Returns q; beta_q = eta J / M, eta = q / |tr D| the viscosity (s: bounded_step).
+template <class T>
+OCC_INLINE T bulk_pressure(const Property& p, T ntr, T l, double rho0, T J, T c) {
+    return (rho0 / J) * l * ntr * (p.bulk_quadratic * l * ntr + p.bulk_linear * c);
+}
+inline double bulk_beta(double q, double ntr, double M, double J) {
+    return ntr > 0 && M > 0 ? q / ntr * J / M : 0;
 }
 
 inline bool bad_volume(double V) { return !(V > 0) || !std::isfinite(V); }
@@ -426,12 +454,13 @@ enum class Kind { Reduced, Full, Tetra };
 
 // Per-element record sizes (doubles).
 //  reduced: the rows of forces_reduced (kRowsReduced, below)
-//  full: V, Lc, g (6 x 3) (at x(n+1), the centroid's), then per point: w, sd_old, J^-1 (9), mid-step w
-constexpr int kRecFullHead = 2 + 18;
+//  full: V, Lc, g (6 x 3) (at x(n+1), the centroid's), the mean dilatation rate and the
+//  mid-step volume, then per point: w, sd_old, J^-1 (9), mid-step w
+constexpr int kRecFullHead = 2 + 18 + 2;
 constexpr int kRecFullPoint = 12;
 //  tetra: V, Lc, sd_old, grad N (4 x 3), V mid-step
-//  (then tr G / V^2, Gershgorin's lambda_max(G) / V^2)
-constexpr int kRecTetra = 3 + 12 + 1 + 2;
+//  (then tr G / V^2, Gershgorin's lambda_max(G) / V^2, tr D)
+constexpr int kRecTetra = 3 + 12 + 1 + 2 + 1;
 
 Layout layout(const KernelContext& ctx, Kind kind) {
     Layout l;
@@ -461,12 +490,27 @@ Layout layout(const KernelContext& ctx, Kind kind) {
     return l;
 }
 
-// Element state sizes: reduced: hourglass forces Q (4 modes x 3), M of the last step,
-// and for stretch materials G0_k = g_k(X) / V0 (6 x 3): F = sum_k e_k(x) (x) G0_k.
-constexpr int kEsQ = 0, kEsM = 12, kEsG0 = 13;
+// Element state sizes: reduced: hourglass forces Q (4 modes x 3), M of the last step, the
+// reference volume V0, and for stretch materials G0_k = g_k(X) / V0 (6 x 3): F = sum_k e_k(x) (x) G0_k.
+constexpr int kEsQ = 0, kEsM = 12, kEsV0 = 13, kEsG0 = 14;
+// full, tetra: M of the last step, V0 (F is formed from x0)
+constexpr int kEsFullM = 0, kEsFullV0 = 1;
 int element_state_size(Kind kind, bool stretch) {
     if (kind == Kind::Reduced) return stretch ? kEsG0 + 18 : kEsG0;
-    return 1;   // full, tetra: M of the last step (F is formed from x0)
+    return 2;
+}
+
+double reference_volume(Kind kind, const double* x0, const std::int32_t* conn) {
+    if (kind == Kind::Tetra) {
+        double d[3][3], n[3];
+        for (int k = 0; k < 3; ++k)
+            for (int i = 0; i < 3; ++i) d[k][i] = x0[3 * static_cast<std::ptrdiff_t>(conn[k + 1]) + i] - x0[3 * static_cast<std::ptrdiff_t>(conn[0]) + i];
+        cross(d[1], d[2], n);
+        return dot(d[0], n) / 6;
+    }
+    double em[8][3], g[8][3];
+    to_modes(x0, conn, em);
+    return hex_gradients(em, g);
 }
 
 void init_common(const KernelContext& ctx, const double* x0, BlockState& st, Kind kind) {
@@ -488,17 +532,21 @@ void init_common(const KernelContext& ctx, const double* x0, BlockState& st, Kin
         ctx.material.kind == MaterialKind::Null ? 0.0 : initial_modulus(ctx.material, ctx.functions, StressMode::Solid);
     for (std::size_t e = 0; e < n; ++e) {
         double* es = st.element_state.data() + e * static_cast<std::size_t>(st.element_state_size);
+        const std::int32_t* conn = ctx.block.nodes.data() + static_cast<std::size_t>(nn) * e;
+        const double V0 = reference_volume(kind, x0, conn);
         if (kind == Kind::Reduced) {
             es[kEsM] = M0;
+            es[kEsV0] = V0;
             if (l.stretch) {
                 double em[8][3], g[8][3];
-                to_modes(x0, ctx.block.nodes.data() + 8 * e, em);
-                const double V0 = hex_gradients(em, g);
+                to_modes(x0, conn, em);
+                hex_gradients(em, g);
                 for (int k = 0; k < 6; ++k)
                     for (int i = 0; i < 3; ++i) es[kEsG0 + 3 * k + i] = V0 > 0 ? g[kLin[k]][i] / V0 : 0;
             }
         } else {
-            es[0] = M0;
+            es[kEsFullM] = M0;
+            es[kEsFullV0] = V0;
         }
     }
 }
@@ -855,11 +903,12 @@ OCC_INLINE BatchResult forces_reduced_lanes(const KernelContext& ctx, int begin,
     for (int j0 = 0; j0 < ne; j0 += kLanes) {
         const int live = std::min(kLanes, ne - j0);
         auto lane = [&](int q) { return j0 + (q < live ? q : 0); };
-        vd M{}, mu{}, S[6]{}, Sn[6]{}, Dv[6]{}, H[12]{};
+        vd M{}, mu{}, V0{}, S[6]{}, Sn[6]{}, Dv[6]{}, H[12]{};
         for (int q = 0; q < kLanes; ++q) {
             const int j = lane(q);
             M[q] = modulus[j];
             mu[q] = shear[j];
+            V0[q] = es0[static_cast<std::ptrdiff_t>(ess) * j + kEsV0];
             for (int k = 0; k < 6; ++k) {
                 S[k][q] = sig_all[6 * j + k];
                 Sn[k][q] = stress[6 * j + k];
@@ -870,7 +919,14 @@ OCC_INLINE BatchResult forces_reduced_lanes(const KernelContext& ctx, int begin,
         // internal energy, midpoint rule: dt V(n+1/2) (sigma_n + sigma_n+1) : D / 2
         const vd sd1 =
             Sn[0] * Dv[0] + Sn[1] * Dv[1] + Sn[2] * Dv[2] + 2 * (Sn[3] * Dv[3] + Sn[4] * Dv[4] + Sn[5] * Dv[5]);
-        const vd dE = hdt * row_load<vd>(OCC_ROW(kRowVm) + j0) * (row_load<vd>(OCC_ROW(kRowSd) + j0) + sd1);
+        const vd Vm = row_load<vd>(OCC_ROW(kRowVm) + j0);
+        // bulk viscosity at the mid-step rate; its work dt Vm q |tr D| is dissipated into heat
+        const vd ntr = vmax(-(Dv[0] + Dv[1] + Dv[2]), vd{});
+        const vd Jm = Vm / V0;
+        const vd qb = bulk_pressure(ctx.property, ntr, row_load<vd>(OCC_ROW(kRowLc) + j0), rho, Jm,
+                                    vsqrt<kLanes>(M * (1 / rho)));
+        for (int k = 0; k < 3; ++k) S[k] -= qb;
+        const vd dE = hdt * Vm * (row_load<vd>(OCC_ROW(kRowSd) + j0) + sd1) + dt * Vm * qb * ntr;
         vd F[8][3];
         for (int i = 0; i < 3; ++i) F[0][i] = F[7][i] = vd{};
         for (int k = 0; k < 6; ++k) {
@@ -913,7 +969,8 @@ OCC_INLINE BatchResult forces_reduced_lanes(const KernelContext& ctx, int begin,
                 for (int i = 0; i < 3; ++i) f[3 * I + i] = y[i][kBin[I]][q];
             st.internal_energy[static_cast<std::size_t>(begin + j)] += dE[q];
             st.hourglass_energy[static_cast<std::size_t>(begin + j)] += dt * ehg[q];
-            st.dt_crit[static_cast<std::size_t>(begin + j)] = bounded_step(w2[q], rho, ratio[j], dte[j]);
+            st.dt_crit[static_cast<std::size_t>(begin + j)] =
+                bounded_step(w2[q], rho, ratio[j], dte[j], bulk_beta(qb[q], ntr[q], M[q], Jm[q]));
         }
     }
     return {};
@@ -972,6 +1029,7 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
     const double rho = ctx.material.density;
     const std::int32_t* nodes = ctx.block.nodes.data();
     const double* x0 = ctx.fe.x0.data();
+    const bool mixed = uses_mean_dilatation(ctx.material);
 
     for (int j = 0; j < ne; ++j) {
         const int el = begin + j;
@@ -995,6 +1053,8 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
             trL += dot(ev[m], gm[m]);
         }
         trL /= Vm;
+        r[20] = trL;
+        r[21] = Vm;
         double ex0[8][3], V0 = 0;
         const double* es = st.element_state.data() + static_cast<std::ptrdiff_t>(ess) * el;
         if (l.stretch) {
@@ -1021,7 +1081,7 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
             rp[11] = wm;
             const int ip = 8 * j + p;
             double* D = Dall + 6 * ip;
-            const double dev = (L[0] + L[4] + L[8] - trL) / 3;   // D-bar = dev D + trL / 3 1
+            const double dev = mixed ? (L[0] + L[4] + L[8] - trL) / 3 : 0.0;   // D-bar = dev D + trL / 3 1
             D[0] = L[0] - dev, D[1] = L[4] - dev, D[2] = L[8] - dev;
             D[3] = 0.5 * (L[1] + L[3]), D[4] = 0.5 * (L[5] + L[7]), D[5] = 0.5 * (L[2] + L[6]);
             double* s = st.stress.data() + 6 * (8 * static_cast<std::ptrdiff_t>(el) + p);
@@ -1035,15 +1095,17 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
                 jacobian_at(ex0, a, b, c, J0);
                 inv3(J0, det3(J0), J0i);
                 matmul(J, J0i, F);
-                const double scale = std::cbrt((V / V0) / det3(F));
-                for (double& f : F) f *= scale;
+                if (mixed) {
+                    const double scale = std::cbrt((V / V0) / det3(F));
+                    for (double& f : F) f *= scale;
+                }
                 double* R = sc + l.R + 9 * ip;
                 polar(F, R, sc + l.U + 6 * ip);
                 to_unrotated(R, D);
             }
             rp[1] = contract(s, D);
         }
-        for (int p = 0; p < 8; ++p) sc[l.dte + 8 * j + p] = undamped_step(r[1], es[0], rho);
+        for (int p = 0; p < 8; ++p) sc[l.dte + 8 * j + p] = undamped_step(r[1], es[kEsFullM], rho);
     }
 
     PointBatch b;
@@ -1084,7 +1146,7 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
                 to_rotated(sc + l.R + 9 * ip, s, sig);
             else
                 for (int k = 0; k < 6; ++k) sig[k] = s[k];
-            const double pm = (sig[0] + sig[1] + sig[2]) / 3;
+            const double pm = mixed ? (sig[0] + sig[1] + sig[2]) / 3 : 0.0;
             P += w * pm;
             double sd[9];
             voigt_to_mat(sig, sd);
@@ -1105,15 +1167,19 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
                 F[7][i] += b2 * c * a1 + a * c * a2 + a * b2 * a3;
             }
         }
-        // the volumetric part with the mean gradient b_I = B_I / V (B-bar)
-        const double pv = P / V;
+        // the volumetric part with the mean gradient b_I = B_I / V (B-bar), and the bulk
+        // viscosity's pressure (from the mean dilatation rate)
+        const double* es = st.element_state.data() + static_cast<std::ptrdiff_t>(ess) * el;
+        const double ntr = std::max(-r[20], 0.0), Jm = r[21] / es[kEsFullV0];
+        const double qb = bulk_pressure(ctx.property, ntr, r[1], rho, Jm, std::sqrt(M / rho));
+        const double pv = P / V - qb;
         for (int k = 0; k < 6; ++k)
             for (int i = 0; i < 3; ++i) F[kLin[k]][i] += pv * r[2 + 3 * k + i];
         // from_modes applies (1/8) sum_k Lambda_kI: the dN/dxi above carry their own 1/8 and
         // B_I = (1/8) sum_k Lambda_kI g_k: both come out of the same transform.
         from_modes(F, st.force.data() + 24 * static_cast<std::ptrdiff_t>(el));
-        st.internal_energy[static_cast<std::size_t>(el)] += 0.5 * dt * work;
-        st.element_state[static_cast<std::size_t>(ess) * static_cast<std::size_t>(el)] = M;
+        st.internal_energy[static_cast<std::size_t>(el)] += 0.5 * dt * work + dt * r[21] * qb * ntr;
+        st.element_state[static_cast<std::size_t>(ess) * static_cast<std::size_t>(el) + kEsFullM] = M;
         // The bound of the one-point element with the centroid's G: exact for a lone
         // parallelepiped, whose highest mode (uniform expansion) both integrations see alike;
         // the eight-point shear stiffness of the bilinear modes stays below it (measured:
@@ -1123,7 +1189,7 @@ BatchResult forces_full(const KernelContext& ctx, int begin, int end, const doub
             for (int i = 0; i < 3; ++i) g[kLin[k]][i] = r[2 + 3 * k + i];
         hex_gram(g, 1 / V, G);
         st.dt_crit[static_cast<std::size_t>(el)] =
-            bounded_step(omega2_rho_hex(G, M, mu, 0.0, 0.0), rho, ratio, dt_courant);
+            bounded_step(omega2_rho_hex(G, M, mu, 0.0, 0.0), rho, ratio, dt_courant, bulk_beta(qb, ntr, M, Jm));
     }
     return {};
 }
@@ -1186,6 +1252,7 @@ BatchResult forces_tet(const KernelContext& ctx, int begin, int end, const doubl
         double* D = Dall + 6 * j;
         D[0] = L[0], D[1] = L[4], D[2] = L[8];
         D[3] = 0.5 * (L[1] + L[3]), D[4] = 0.5 * (L[5] + L[7]), D[5] = 0.5 * (L[2] + L[6]);
+        r[18] = L[0] + L[4] + L[8];
         double* s = st.stress.data() + 6 * static_cast<std::ptrdiff_t>(el);
         if (!l.stretch) {
             double Q[9];
@@ -1230,14 +1297,19 @@ BatchResult forces_tet(const KernelContext& ctx, int begin, int end, const doubl
         const double* r = rec + static_cast<std::ptrdiff_t>(kRecTetra) * j;
         const double V = r[0];
         const double M = sc[l.modulus + j];
-        st.element_state[static_cast<std::size_t>(ess) * static_cast<std::size_t>(el)] = M;
+        double* es = st.element_state.data() + static_cast<std::ptrdiff_t>(ess) * el;
+        es[kEsFullM] = M;
+        const double ntr = std::max(-r[18], 0.0), Jm = r[15] / es[kEsFullV0];
+        const double qb = bulk_pressure(ctx.property, ntr, r[1], rho, Jm, std::sqrt(M / rho));
         const double* s = st.stress.data() + 6 * static_cast<std::ptrdiff_t>(el);
-        st.internal_energy[static_cast<std::size_t>(el)] += 0.5 * dt * r[15] * (r[2] + contract(s, Dall + 6 * j));
+        st.internal_energy[static_cast<std::size_t>(el)] +=
+            0.5 * dt * r[15] * (r[2] + contract(s, Dall + 6 * j)) + dt * r[15] * qb * ntr;
         double sig[6];
         if (l.stretch)
             to_rotated(sc + l.R + 9 * j, s, sig);
         else
             for (int k = 0; k < 6; ++k) sig[k] = s[k];
+        for (int k = 0; k < 3; ++k) sig[k] -= qb;
         double* f = st.force.data() + 12 * static_cast<std::ptrdiff_t>(el);
         for (int I = 0; I < 4; ++I) {
             const double* gI = r + 3 + 3 * I;
@@ -1245,8 +1317,8 @@ BatchResult forces_tet(const KernelContext& ctx, int begin, int end, const doubl
             f[3 * I + 1] = V * (sig[3] * gI[0] + sig[1] * gI[1] + sig[4] * gI[2]);
             f[3 * I + 2] = V * (sig[5] * gI[0] + sig[4] * gI[1] + sig[2] * gI[2]);
         }
-        st.dt_crit[static_cast<std::size_t>(el)] =
-            bounded_step(omega2_rho_tet(r[16], r[17], M, sc[l.shear + j]), rho, sc[l.ratio + j], sc[l.dte + j]);
+        st.dt_crit[static_cast<std::size_t>(el)] = bounded_step(omega2_rho_tet(r[16], r[17], M, sc[l.shear + j]), rho,
+                                                                sc[l.ratio + j], sc[l.dte + j], bulk_beta(qb, ntr, M, Jm));
     }
     return {};
 }

@@ -272,7 +272,11 @@ private:
             p.thickness_points = static_cast<int>(ix_.integer(r, "INT_POINT"));
             if (p.thickness_points > 9) ix_.fail(r, "INT_POINT", "at most 9 through-thickness points");
         }
-        if (k == "PROPERTY.SOLID8") p.full_integration = ix_.str(r, "FULL_INT") == "ON";
+        if (k == "PROPERTY.SOLID8") {
+            p.full_integration = ix_.str(r, "FULL_INT") == "ON";
+            p.bulk_quadratic = ix_.real(r, "BULK_VISC_QUAD");
+            p.bulk_linear = ix_.real(r, "BULK_VISC_LIN");
+        }
         property_[&r] = static_cast<int>(fe_.properties.size());
         property_keyword_.push_back(k);
         fe_.properties.push_back(std::move(p));

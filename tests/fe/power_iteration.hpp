@@ -13,8 +13,11 @@
 
 namespace occ_test {
 
-inline double highest_frequency(const occ::solver::fe::FeModel& m, int iterations) {
+inline double highest_frequency(const occ::solver::fe::FeModel& model, int iterations) {
     namespace fe = occ::solver::fe;
+    // K alone: the bulk viscosity is a damping (its forces grow with eps / h, not with eps)
+    fe::FeModel m = model;
+    for (fe::Property& p : m.properties) p.bulk_quadratic = p.bulk_linear = 0;
     static const std::vector<occ::solver::FunctionXY> none;
     const std::size_t n = static_cast<std::size_t>(m.node_count());
     const bool rot = !m.rot_inertia.empty();

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -1064,4 +1065,159 @@ TEST(Solid8, FoamBlockSqueezedBetweenPlatesStaysFiniteAndBalanced) {
     occ_test::record(occ_test::current_test(), "energy balance defect / work through the plate", worst / work, 0.01,
                      "relative");
     EXPECT_LT(worst / work, 0.01);
+}
+
+namespace {
+
+// The foam curve of thesis figure B.3 (elastic to 5 %, plateau, densification).
+const std::vector<FunctionXY> kFoamCurve = {
+    {"foam", {-2.0, -1.2, -0.6, -0.05, 0.0}, {-16e6, -1.0e6, -0.2e6, -0.1e6, 0.0}}};
+
+fe::Material figure_b3_foam() {
+    fe::Material foam;
+    foam.name = "/test/foam";
+    foam.kind = fe::MaterialKind::Foam;
+    foam.density = 360;
+    foam.load_function = 0;
+    return foam;
+}
+
+// A block of foam between a fixed base (z = 0) and a plate (z = L) moving down at v; both
+// plates hold their nodes (bonded). The mesh is n_lat x n_lat x n_z elements.
+struct FoamCrush {
+    fe::FeModel model;
+    fe::FeState st;
+    double L = 0.08, v = 0;
+    FoamCrush(fe::Formulation f, int n_lat, int n_z, double speed, const fe::Property& p) : v(speed) {
+        fe::BoxMesh b = fe::box_mesh(n_lat, n_lat, n_z, {L, L, L});
+        model = fe::single_block_model(b.x, connectivity(b, f), f, figure_b3_foam(), p, kFoamCurve);
+        fe::init(model, kFoamCurve, st);
+        for (int i = 0; i < model.node_count(); ++i) {
+            const double z = model.x0[3 * static_cast<std::size_t>(i) + 2];
+            if (z > 1e-12 && z < L - 1e-12) continue;
+            st.prescribed[static_cast<std::size_t>(i)] = 1;
+            st.v[3 * static_cast<std::size_t>(i) + 2] = z > L / 2 ? -v : 0.0;
+        }
+    }
+    // Crushes to `fraction` of L at REDUCTION_FACTOR 0.9; the largest |balance error| / work.
+    double crush(double fraction, double* work_out) {
+        const double t_end = fraction * L / v;
+        double t = 0, worst = 0, work = 0;
+        while (t < t_end && !st.failed) {
+            const double dt = std::min(0.9 * st.dt_stable, t_end - t);
+            fe::step(model, kFoamCurve, st, dt);
+            t += dt;
+            const fe::FeEnergies e = fe::energies(model, st);
+            work = std::max(work, std::abs(e.work_prescribed));
+            worst = std::max(worst, std::abs(e.balance_error()));
+        }
+        *work_out = work;
+        return work > 0 ? worst / work : 0;
+    }
+};
+
+// Strain energy per unit reference volume of uniaxial strain to the stretch lam of a foam
+// whose nominal stress is s(ln lambda): int_lam^1 -s(ln l) dl = int_{ln lam}^0 -s(e) e^e de
+// (no Poisson coupling: the lateral stretches stay 1). Simpson's rule on 20 000 intervals.
+double uniaxial_strain_energy(const FunctionXY& s, double lam) {
+    const int n = 20000;
+    const double a = std::log(lam), h = -a / n;
+    double sum = 0;
+    for (int i = 0; i <= n; ++i) {
+        const double e = a + i * h;
+        const double w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+        sum += w * -s(e) * std::exp(e);
+    }
+    return sum * h / 3;
+}
+
+}  // namespace
+
+// A column of foam (1 x 1 x 8 elements, every formulation, the figure B.3 curve) crushed
+// between plates to 90 % at 2, 6.7 (the LGI) and 10 m/s. The plate drives a compaction front
+// through the plateau into densification, where the stiffness grows 10-fold: without the bulk
+// viscosity (PROPERTY.SOLID8 BULK_VISC_QUAD / _LIN) the front rang, threw elements from the
+// plateau into densification within a step, and the one-point column inverted at 2 m/s and
+// lost 47 % of the work at 10 m/s (measured). References: the energy balance (work through
+// the plate = internal + hourglass + kinetic, the viscous heat in the internal energy) within
+// 1 %, and at 2 m/s, a crush slow against the plateau's wave speed (~20 m/s), the plate's work
+// against the strain energy of the uniform state (uniaxial_strain_energy, a quadrature of the
+// curve): within 1 % (kinetic energy and the front's heat are O(v / c) of it).
+TEST(Solid8, FoamColumnCrushedTo90PercentKeepsItsEnergyBalance) {
+    double worst = 0, worst_static = 0;
+    for (fe::Formulation f : {fe::Formulation::Solid8Reduced, fe::Formulation::Solid8Full, fe::Formulation::Tetra4})
+        for (double v : {2.0, 6.7, 10.0}) {
+            FoamCrush rig(f, 1, 8, v, solid_property(f == fe::Formulation::Solid8Full));
+            double work = 0;
+            const double balance = rig.crush(0.9, &work);
+            ASSERT_FALSE(rig.st.failed) << name_of(f) << " at " << v << " m/s: " << rig.st.failure;
+            EXPECT_LT(balance, 0.01) << name_of(f) << " at " << v << " m/s";
+            worst = std::max(worst, balance);
+            if (v == 2.0) {
+                const double U = uniaxial_strain_energy(kFoamCurve[0], 0.1) * rig.L * rig.L * rig.L;
+                const double rel = std::abs(work - U) / U;
+                EXPECT_LT(rel, 0.01) << name_of(f) << ": plate work " << work << " J, strain energy " << U << " J";
+                worst_static = std::max(worst_static, rel);
+            }
+        }
+    occ_test::record(occ_test::current_test(), "energy balance defect / plate work (90 % crush, 2-10 m/s)", worst,
+                     0.01, "relative");
+    occ_test::record(occ_test::current_test(), "plate work vs uniform strain energy (2 m/s)", worst_static, 0.01,
+                     "relative");
+}
+
+// The eight-point hexahedron with FOAM is the plain displacement element (no F-bar: a foam
+// has no Poisson coupling and cannot lock). That keeps it a conforming Galerkin discretization:
+// its stiffness is the continuum's second variation on the mesh, positive wherever the body is
+// stable. Reference: a 2 x 2 x 8 block, bonded to its plates, crushed homogeneously to 80 % and
+// 84 % (the material stays strongly elliptic to 89 % with this curve); its tangent stiffness
+// by finite differences of the assembled forces (the bulk viscosity off: it is a damping),
+// mass-normalized, has no negative eigenvalue. With F-bar the same block had -2.5e5 and
+// -1.1e7 1/s^2 (spurious folding modes); the positive margin measured is 5e6 1/s^2, against
+// a finite-difference noise below 1 1/s^2 (a free block's zero modes came out at +-0.02).
+TEST(Solid8, FullyIntegratedFoamIsStableInDeepHomogeneousCrush) {
+    fe::Property p = solid_property(true);
+    p.bulk_quadratic = p.bulk_linear = 0;
+    double lowest = std::numeric_limits<double>::infinity();
+    int negative = 0;
+    for (double crush : {0.80, 0.84}) {
+        FoamCrush rig(fe::Formulation::Solid8Full, 2, 8, 1.0, p);
+        const int n = rig.model.node_count();
+        const double lam = 1 - crush;
+        for (int i = 0; i < n; ++i) rig.st.x[3 * static_cast<std::size_t>(i) + 2] *= lam;
+        for (double& vv : rig.st.v) vv = 0;
+        const double dtk = 1e-6, h = 1e-9;
+        fe::FeState base = rig.st;
+        fe::update_forces(rig.model, kFoamCurve, base, dtk);
+        ASSERT_FALSE(base.failed) << base.failure;
+        std::vector<int> dofs;
+        for (int i = 0; i < n; ++i)
+            if (!rig.st.prescribed[static_cast<std::size_t>(i)])
+                for (int k = 0; k < 3; ++k) dofs.push_back(3 * i + k);
+        const int m = static_cast<int>(dofs.size());
+        Eigen::MatrixXd K(m, m);
+        for (int a = 0; a < m; ++a) {
+            fe::FeState s = rig.st;
+            // x and v together: the hourglass-free element has no rate state, the material's
+            // look-ahead only widens its modulus (which stresses do not use)
+            s.x[static_cast<std::size_t>(dofs[a])] += h;
+            s.v[static_cast<std::size_t>(dofs[a])] = h / dtk;
+            fe::update_forces(rig.model, kFoamCurve, s, dtk);
+            for (int b = 0; b < m; ++b) {
+                const double df = s.f_int[static_cast<std::size_t>(dofs[b])] - base.f_int[static_cast<std::size_t>(dofs[b])];
+                const double mass = std::sqrt(rig.model.mass[static_cast<std::size_t>(dofs[a] / 3)] *
+                                              rig.model.mass[static_cast<std::size_t>(dofs[b] / 3)]);
+                K(b, a) = df / h / mass;   // f_int: the element forces' resultant, K u
+            }
+        }
+        const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Ks, Eigen::EigenvaluesOnly);
+        const double low = eig.eigenvalues()(0);
+        EXPECT_GT(low, 0.0) << "crush " << crush << ": a negative stiffness mode";
+        lowest = std::min(lowest, low);
+        for (int k = 0; k < m; ++k) negative += eig.eigenvalues()(k) < 0;
+    }
+    RecordProperty("lowest omega^2 (1/s^2)", std::to_string(lowest));
+    occ_test::record(occ_test::current_test(), "negative stiffness modes at 80 % and 84 % crush (lowest omega^2 " +
+                     std::to_string(lowest) + " 1/s^2)", negative, 0, "modes");
 }

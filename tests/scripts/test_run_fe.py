@@ -18,6 +18,9 @@ Checks what must hold whatever the element details:
   (the hypoelastic rate form and Hooke's energy differ by O(strain), 0.3 % at most here:
   measured about 2e-4). A stress in the wrong units, averaged wrongly or of the wrong element
   would miss by far more; the frame is verified in tests/fe/test_element_stress.cpp.
+  The deck runs with the bulk viscosity off (BULK_VISC_QUAD = BULK_VISC_LIN = 0 on its
+  PROPERTY.SOLID8): its heat is part of the internal energy (1.9 % of it here by default), and
+  the comparison is with the stored elastic energy.
 """
 import os
 import shutil
@@ -41,7 +44,14 @@ for phrase in ["finite elements: 1 FE model(s), 81 nodes, 32 elements", "ten cri
 
 with tempfile.TemporaryDirectory() as tmp:
     out = os.path.join(tmp, "bar.h5")
-    r = subprocess.run([occusim, "run", deck, "-o", out], capture_output=True, text=True)
+    with open(deck) as f:
+        text = f.read()
+    prop = '<PROPERTY.SOLID8 ID="1" NAME="Solid_prp"/>'
+    assert text.count(prop) == 1, "the deck's solid property changed: update this test"
+    elastic = os.path.join(tmp, "hybrid_bar.xml")
+    with open(elastic, "w") as f:
+        f.write(text.replace(prop, '<PROPERTY.SOLID8 ID="1" NAME="Solid_prp" BULK_VISC_QUAD="0" BULK_VISC_LIN="0"/>'))
+    r = subprocess.run([occusim, "run", elastic, "-o", out], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     layout = subprocess.run(["/usr/bin/python3", os.path.join(src, "tests", "output", "check_h5_layout.py"), out,
                              "--status", "completed"], capture_output=True, text=True)
