@@ -175,6 +175,8 @@ Recorder::Recorder(const Model& model, output::RunWriter& writer, std::size_t ex
         }
         writer.add_time_history(o.name, comps, units, "ENERGY", "");
     }
+    // OUTPUT_CONTACT: the contact's resultant force on its slave surfaces.
+    for (const auto& o : model.contact_outputs) writer.add_time_history(o.name, {"X", "Y", "Z", "RES"}, "N N N N", "FORCE", o.filter);
     // Columns the injury criteria read are also kept in memory (reserved: no allocation in the loop).
     for (const auto& inj : model.injuries)
         for (const auto& name : inj.outputs) {
@@ -397,6 +399,8 @@ void Recorder::sample_time_history(const mb::MbState& state, const mb::Restraint
             row_[c++] = internal;
             row_[c++] = hourglass;
         }
+    for (const auto& o : model_.contact_outputs)
+        put(contacts_ ? contact::contact_force(model_, *contacts_, o.contact) : Vec3::Zero());
     writer_.append_time_history_sample(state.time, row_);
     if (!kept_.empty()) {
         times_.push_back(state.time);
@@ -420,7 +424,9 @@ void Recorder::fill_energy(const mb::MbState& state, const mb::RestraintState* r
     mb::RestraintEnergies r;
     if (restraints) r = mb::restraint_energies(model_, *restraints);
     double internal = r.internal();
-    double external = e.work_external - r.work + e.work_motion;   // gravity is in the potential
+    // contact: like the restraints, internal; its energy is the work its forces took from the bodies
+    const double contact_work = contacts_ ? contacts_->work : 0.0;
+    double external = e.work_external - r.work - contact_work + e.work_motion;   // gravity is in the potential
     double kinetic = e.kinetic, hourglass = 0;
     if (fe_) {
         // The supports' loads are internal to the hybrid model: the work the bodies receive
@@ -433,11 +439,12 @@ void Recorder::fill_energy(const mb::MbState& state, const mb::RestraintState* r
         hourglass = f.hourglass;
         external += f.work_external + f.work_prescribed;
     }
-    double total = kinetic + e.potential + internal + hourglass;   // + contact (none yet)
+    const double contact = -contact_work;
+    double total = kinetic + e.potential + internal + hourglass + contact;
     energy_[0] = kinetic;
     energy_[1] = internal;
     energy_[2] = hourglass;
-    energy_[3] = 0;
+    energy_[3] = contact;
     energy_[4] = external;
     energy_[5] = total;
     energy_[6] = e.potential;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "output/h5_writer.hpp"
+#include "solver/contact/contact.hpp"
 #include "solver/fe/fe.hpp"
 #include "solver/mb/mb_state.hpp"
 #include "solver/mb/restraints.hpp"
@@ -25,6 +26,8 @@ public:
     void sample_kinematics(const mb::MbState& state);
     // The run's FE state (node coordinates, FE energies); before begin(), the same until the end.
     void attach_fe(const fe::FeState* fe) { fe_ = fe; }
+    // The run's contact state (OUTPUT_CONTACT, the contact energy); before begin().
+    void attach_contacts(const contact::ContactState* cs) { contacts_ = cs; }
 
     // Recorded values of one output component kept in memory (those the deck's INJURY
     // criteria read), and the sample times. Throws std::out_of_range for one not kept.
@@ -43,6 +46,7 @@ private:
     const Model& model_;
     output::RunWriter& writer_;
     const fe::FeState* fe_ = nullptr;
+    const contact::ContactState* contacts_ = nullptr;
     std::vector<double> row_, energy_, positions_, quaternions_;
     // OUTPUT_FE ELEMENT_STRESS=ON: per written block, where its elements' values go in the
     // kinematics field row (offsets of its first element; npos: the dataset is not written).

@@ -54,6 +54,7 @@ RunResult simulate(const Model& model, output::RunWriter& writer, const RunOptio
     Recorder recorder(model, writer, expected);
     mb::MbState state;
     mb::RestraintState restraints;
+    contact::ContactState contacts;
     fe::FeState fe_state;
     Coupling coupling;
     const bool has_fe = !model.fe.empty();
@@ -62,6 +63,8 @@ RunResult simulate(const Model& model, output::RunWriter& writer, const RunOptio
     try {
         mb::init(model, state);
         mb::init_restraints(model, state, restraints);   // their loads through the kernel's hook
+        contact::init_contacts(model, state, restraints, contacts);   // chains the restraints' hook
+        recorder.attach_contacts(&contacts);
         state.outputs = mb::Outputs::Kinematics;   // accelerations evaluated only at output times
         if (has_fe) {
             fe_state.threads = options.threads;
@@ -81,7 +84,7 @@ RunResult simulate(const Model& model, output::RunWriter& writer, const RunOptio
             double h = i == n_steps ? (t_end - c.time_start) - (n_steps - 1) * dt : dt;   // land on t_end
             mb::clear_loads(state);
             if (has_fe) apply_support_loads(model, state, coupling);
-            mb::step_with_restraints(model, state, restraints, h);
+            contact::step_with_contacts(model, state, restraints, contacts, h);
             ++result.steps;
             if (has_fe && !state.failed) {
                 const FeAdvance a = advance_fe(model, state, fe_state, coupling, h);

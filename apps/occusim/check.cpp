@@ -5,6 +5,7 @@
 #include "parser/index.hpp"
 #include "parser/reader.hpp"
 #include "parser/reference_doc.hpp"
+#include "solver/contact/contact.hpp"
 #include "solver/model/compile.hpp"
 #include "solver/mass_properties.hpp"
 #include "solver/model/summary.hpp"
@@ -15,7 +16,8 @@ int check(const Options& opt) {
     parser::Deck deck = parser::read_deck(opt.deck);
     parser::DeckIndex index(deck);
     solver::Model model = solver::compile(index);
-    std::cout << solver::model_summary(model) << solver::mass_properties_summary(model);
+    std::cout << solver::model_summary(model) << solver::contact::contact_summary(model)
+              << solver::mass_properties_summary(model);
     for (const auto& w : model.warnings) std::cerr << "warning: " << w << "\n";
     return 0;
 }

@@ -29,7 +29,9 @@ const std::vector<std::string> kCompiled = {
     "MOTION.JOINT_POS", "MOTION.JOINT_VEL", "MOTION.JOINT_ACC", "OUTPUT_BODY", "OUTPUT_JOINT_DOF",
     "OUTPUT_JOINT_CONSTRAINT", "INJURY.TTI", "INJURY.HIC", "INJURY.PEAK", "INJURY.VC", "CHARACTERISTIC.LOAD",
     "RESTRAINT.JOINT", "RESTRAINT.KELVIN", "RESTRAINT.SIX_DOF", "COMP_SIX_DOF", "OUTPUT_RESTRAINT",
-    "RESTRAINT.JOINT_STOP", "RESTRAINT.CARDAN", "RESTRAINT.POINT", "LOAD.POINT", "OUTPUT_BODY_REL"};
+    "RESTRAINT.JOINT_STOP", "RESTRAINT.CARDAN", "RESTRAINT.POINT", "LOAD.POINT", "OUTPUT_BODY_REL",
+    "CHARACTERISTIC.CONTACT", "SURFACE.ELLIPSOID", "SURFACE.PLANE", "GROUP_MB", "CONTACT.MB_MB", "CONTACT_FORCE.CHAR",
+    "OUTPUT_CONTACT"};
 
 Mat3 axis_rotation(const std::string& axis, double angle) {
     Vec3 a = axis == "X" ? Vec3::UnitX() : axis == "Y" ? Vec3::UnitY() : Vec3::UnitZ();
@@ -55,7 +57,8 @@ public:
         for (const Record* s : ix_.children(root, "SYSTEM.MODEL")) joints_of(*s);
         for (const Record* s : ix_.children(root, "SYSTEM.MODEL")) initial_and_motions(*s);
         for (const auto& e : ix_.entries())
-            if (e.record->keyword == "CHARACTERISTIC.LOAD") characteristic(*e.record);
+            if (e.record->keyword == "CHARACTERISTIC.LOAD" || e.record->keyword == "CHARACTERISTIC.CONTACT")
+                characteristic(*e.record);
         for (const auto& e : ix_.entries())
             if (e.record->keyword.rfind("RESTRAINT.", 0) == 0) restraint(*e.record);
         for (const Record* a : ix_.children(root, "LOAD.SYSTEM_ACC")) acceleration(*a);
@@ -69,6 +72,10 @@ public:
         for (const Record* r : ix_.children(root))
             if (r->keyword.rfind("INJURY.", 0) == 0) injury(*r);
         compile_fe(ix_, m_, FeCompileMaps{function_index_, body_index_, system_index_});
+        for (const auto& e : ix_.entries())
+            if (e.record->keyword.rfind("SURFACE.", 0) == 0) surface(*e.record);
+        for (const Record* c : ix_.children(root, "CONTACT.MB_MB")) contact(*c);
+        for (const Record* o : ix_.children(root, "OUTPUT_CONTACT")) contact_output(*o);
         return std::move(m_);
     }
 
@@ -541,6 +548,8 @@ private:
         Characteristic c;
         c.name = ix_.path_of(r);
         c.loc = r.loc;
+        c.contact = r.keyword == "CHARACTERISTIC.CONTACT";
+        if (c.contact) contact_characteristic_checks(r);
         const Record* lf = ix_.ref(r, "LOAD_FUNC");
         const Record* uf = ix_.ref(r, "UNLOAD_FUNC");
         const FunctionXY& L = m_.functions[static_cast<size_t>(function_index_.at(lf))];
@@ -611,6 +620,155 @@ private:
         if (c->keyword != "CHARACTERISTIC.LOAD")
             ix_.fail(r, attr, "needs a CHARACTERISTIC.LOAD (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
         return characteristic_index_.at(c);
+    }
+
+    // ---- multibody contact (docs/theory-contact.md) ----
+    void contact_characteristic_checks(const Record& r) {
+        if (ix_.str(r, "CONTACT_MODEL") == "STRESS")
+            ix_.fail(r, "CONTACT_MODEL", "STRESS (a stress against penetration, times the contact area) is not built yet: "
+                                         "give the force against penetration (CONTACT_MODEL=\"FORCE\")");
+        if (r.find("LENGTH_0")) warn(r, "LENGTH_0", "is not used by a contact (the penetration starts at zero)");
+        const Record* lf = ix_.ref(r, "LOAD_FUNC");
+        const FunctionXY& L = m_.functions[static_cast<size_t>(function_index_.at(lf))];
+        // Contact pushes the surfaces apart: a force that falls with deeper penetration would
+        // let them sink through each other, and a force at zero penetration would act at a distance.
+        const int i = first_descent(L, false);
+        if (i >= 0)
+            ix_.fail(r, "LOAD_FUNC", "a contact force must not fall as the penetration grows: FUNCTION.XY \"" + lf->name() +
+                                         "\" decreases from " + function_row(*lf, static_cast<size_t>(i - 1)) + " to " +
+                                         function_row(*lf, static_cast<size_t>(i)));
+        const double scale = std::max(1.0, *std::max_element(L.y.begin(), L.y.end()) - *std::min_element(L.y.begin(), L.y.end()));
+        if (std::abs(L(0.0)) > 1e-12 * scale)
+            ix_.fail(r, "LOAD_FUNC", "a contact force must be zero at zero penetration: FUNCTION.XY \"" + lf->name() +
+                                         "\" gives " + fmt(L(0.0)) + " at 0");
+    }
+
+    int contact_characteristic_ref(const Record& r, const char* attr) {
+        const Record* c = ix_.ref(r, attr);
+        if (!c) return -1;
+        if (c->keyword != "CHARACTERISTIC.CONTACT")
+            ix_.fail(r, attr, "needs a CHARACTERISTIC.CONTACT (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
+        return characteristic_index_.at(c);
+    }
+
+    void surface(const Record& r) {
+        Surface S;
+        S.name = ix_.path_of(r);
+        S.loc = r.loc;
+        S.characteristic = contact_characteristic_ref(r, "CHAR");
+        auto v3 = [&](const char* a) {
+            const auto p = ix_.vec3(r, a);
+            return Vec3(p[0], p[1], p[2]);
+        };
+        if (r.keyword == "SURFACE.ELLIPSOID") {
+            S.kind = SurfaceKind::Ellipsoid;
+            const Record* c = ix_.child(r, "CRDSYS_OBJECT_1.MB");
+            if (!c) ix_.fail(r, "", "needs a CRDSYS_OBJECT_1.MB child giving its body and centre (BODY=... POS=...)");
+            S.body = body_ref(*c, "BODY");
+            S.frame = frame_of(*c);
+            S.semi_axis = v3("SEMI_AXIS");
+            if (!(S.semi_axis.minCoeff() > 0))
+                ix_.fail(r, "SEMI_AXIS", "every semi-axis must be positive (a b c in m)");
+            S.degree = static_cast<int>(ix_.integer(r, "DEGREE"));
+            if (S.degree < 2)
+                ix_.fail(r, "DEGREE", "must be at least 2 (2: an ellipsoid; higher: boxier); degree 1 has edges and corners");
+        } else {   // SURFACE.PLANE
+            S.kind = SurfaceKind::Plane;
+            S.body = body_ref(r, "BODY");
+            S.p1 = v3("POINT_1");
+            S.e1 = v3("POINT_2") - S.p1;
+            S.e2 = v3("POINT_3") - S.p1;
+            const double scale = std::max(S.e1.norm(), S.e2.norm());
+            if (!(S.e1.cross(S.e2).norm() > 1e-9 * scale * scale))
+                ix_.fail(r, "POINT_3", "the three points are on one line: they span no plane (its normal is (P2 - P1) x (P3 - P1))");
+        }
+        surface_index_[&r] = static_cast<int>(m_.surfaces.size());
+        m_.surfaces.push_back(std::move(S));
+    }
+
+    // A contact side: one SURFACE.* or a GROUP_MB of them.
+    std::vector<int> contact_side(const Record& r, const char* attr) {
+        const Record* t = ix_.ref(r, attr);
+        std::vector<int> out;
+        if (t->keyword == "GROUP_MB") {
+            for (const Record* s : ix_.refs(*t, "SURFACE_LIST")) {
+                if (s->keyword.rfind("SURFACE.", 0) != 0)
+                    ix_.fail(*t, "SURFACE_LIST", "lists " + s->keyword + " \"" + s->name() + "\": a GROUP_MB holds surfaces");
+                out.push_back(surface_index_.at(s));
+            }
+        } else if (t->keyword.rfind("SURFACE.", 0) == 0) {
+            out.push_back(surface_index_.at(t));
+        } else {
+            ix_.fail(r, attr, "needs a multibody surface or a GROUP_MB (" + ix_.deck().where(*t) + " is " + t->keyword +
+                                  "; FE surfaces come with CONTACT.MB_FE and CONTACT.FE_FE)");
+        }
+        return out;
+    }
+
+    void contact(const Record& r) {
+        Contact C;
+        C.name = ix_.path_of(r);
+        C.loc = r.loc;
+        C.friction = ix_.real(r, "FRIC_COEF");
+        C.friction_function = function_ref(r, "FRIC_FUNC");
+        if (C.friction_function >= 0 && r.find("FRIC_COEF"))
+            ix_.fail(r, "FRIC_FUNC", "give FRIC_COEF (a constant) or FRIC_FUNC (a function of the sliding speed), not both");
+        C.damp_coef = ix_.real(r, "DAMP_COEF");
+        const std::vector<int> master = contact_side(r, "MASTER_SURFACE"), slave = contact_side(r, "SLAVE_SURFACE");
+        // The characteristic: the contact's own (CONTACT_FORCE.CHAR CHAR), else the master's
+        // (CONTACT_TYPE MASTER, the default) or the slave's surface CHAR.
+        int own = -1;
+        std::string type = "MASTER";
+        const Record* cf = ix_.child(r, "CONTACT_FORCE.CHAR");
+        if (cf) {
+            type = ix_.str(*cf, "CONTACT_TYPE");
+            if (type == "COMBINED")
+                ix_.fail(*cf, "CONTACT_TYPE", "COMBINED (both surfaces' characteristics in series) is not built yet: use MASTER "
+                                              "or SLAVE, or give the contact its own CHAR");
+            own = contact_characteristic_ref(*cf, "CHAR");
+        }
+        for (int mi : master)
+            for (int si : slave) {
+                const Surface& M = m_.surfaces[static_cast<size_t>(mi)];
+                const Surface& S = m_.surfaces[static_cast<size_t>(si)];
+                if (M.kind == SurfaceKind::Plane && S.kind == SurfaceKind::Plane)
+                    ix_.fail(r, "SLAVE_SURFACE", "\"" + M.name + "\" and \"" + S.name +
+                                                     "\" are both planes: no penetration is defined between two planes "
+                                                     "(give one side an ellipsoid)");
+                if (mi == si || (M.body == S.body)) {
+                    warn(r, "SLAVE_SURFACE", "surfaces \"" + M.name + "\" and \"" + S.name +
+                                                 "\" are on the same body: they never move against each other, the pair is left out");
+                    continue;
+                }
+                ContactPair p;
+                p.master = mi;
+                p.slave = si;
+                const Surface& src = type == "SLAVE" ? S : M;
+                p.characteristic = own >= 0 ? own : src.characteristic;
+                if (p.characteristic < 0)
+                    ix_.fail(r, cf ? "" : "MASTER_SURFACE",
+                             "no contact characteristic for the pair \"" + M.name + "\" - \"" + S.name + "\": give the " +
+                                 (type == "SLAVE" ? "slave" : "master") + " surface a CHAR (" + m_.where(src.loc) +
+                                 "), or the contact a <CONTACT_FORCE.CHAR CHAR=\"...\"/>");
+                C.pairs.push_back(p);
+            }
+        if (C.pairs.empty()) ix_.fail(r, "", "has no pair of surfaces that can touch");
+        contact_index_[&r] = static_cast<int>(m_.contacts.size());
+        m_.contacts.push_back(std::move(C));
+    }
+
+    void contact_output(const Record& r) {
+        ContactOutput o;
+        o.name = r.name();
+        o.loc = r.loc;
+        const Record* c = ix_.ref(r, "CONTACT");
+        if (c->keyword != "CONTACT.MB_MB")
+            ix_.fail(r, "CONTACT", "needs a CONTACT.MB_MB (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
+        o.contact = contact_index_.at(c);
+        const std::string filter = ix_.str(r, "FILTER");
+        o.filter = filter == "NONE" ? "" : filter;
+        check_output_name(r, o.name);
+        m_.contact_outputs.push_back(std::move(o));
     }
 
     void check_not_locked(const Record& r, int ji) {
@@ -898,6 +1056,7 @@ private:
     Model m_;
     std::unordered_map<const Record*, int> function_index_, body_index_, joint_index_, system_index_;
     std::unordered_map<const Record*, int> characteristic_index_, restraint_index_;
+    std::unordered_map<const Record*, int> surface_index_, contact_index_;
     std::unordered_map<int, const Record*> lock_record_;   // joint -> its INITIAL.JOINT_STATUS LOCK
 };
 

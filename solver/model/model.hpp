@@ -130,6 +130,7 @@ struct JointConstraintOutput {   // a load cell: what the joint transmits
 enum class Hysteresis { None, Shifted /* HYS_MODEL 1 */, Slope /* HYS_MODEL 2 */ };
 struct Characteristic {
     std::string name;
+    bool contact = false;                     // CHARACTERISTIC.CONTACT (load against penetration)
     std::array<FunctionXY, 2> load, unload;   // by side; unload empty when not given
     bool has_unload = false;
     Hysteresis hysteresis = Hysteresis::None;
@@ -229,6 +230,43 @@ struct FeOutput {                 // OUTPUT_FE: part energies, element stress on
     parser::SourceLoc loc;
 };
 
+// Multibody contact surfaces (SURFACE.*), on a body or fixed in the reference space (body -1),
+// given in the owner's frame.
+enum class SurfaceKind { Ellipsoid, Plane };
+struct Surface {
+    std::string name;
+    SurfaceKind kind = SurfaceKind::Ellipsoid;
+    int body = -1;
+    Frame frame;                  // ellipsoid: centre and axes (CRDSYS_OBJECT_1.MB)
+    Vec3 semi_axis = Vec3::Zero();
+    int degree = 2;
+    Vec3 p1 = Vec3::Zero(), e1 = Vec3::Zero(), e2 = Vec3::Zero();   // plane: POINT_1, P2 - P1, P3 - P1
+    int characteristic = -1;      // CHAR, -1 none
+    parser::SourceLoc loc;
+};
+
+// CONTACT.MB_MB: every master surface against every slave surface of the contact (groups
+// expanded), each pair with its characteristic (force against penetration).
+struct ContactPair {
+    int master = -1, slave = -1;  // indices into Model::surfaces
+    int characteristic = -1;      // a CHARACTERISTIC.CONTACT
+};
+struct Contact {
+    std::string name;
+    std::vector<ContactPair> pairs;
+    double friction = 0;          // FRIC_COEF
+    int friction_function = -1;   // FRIC_FUNC: coefficient against sliding speed; -1 none
+    double damp_coef = 0;         // DAMP_COEF (N s/m), added to the characteristic's
+    parser::SourceLoc loc;
+};
+
+struct ContactOutput {            // OUTPUT_CONTACT
+    std::string name;
+    int contact = -1;
+    std::string filter;
+    parser::SourceLoc loc;
+};
+
 struct Model {
     std::string deck_path;
     std::string deck_sha256;
@@ -251,6 +289,9 @@ struct Model {
     std::vector<InjurySpec> injuries;
     fe::FeModel fe;                      // every FE_MODEL of the deck (solver/fe/fe_model.hpp)
     std::vector<FeOutput> fe_outputs;
+    std::vector<Surface> surfaces;
+    std::vector<Contact> contacts;
+    std::vector<ContactOutput> contact_outputs;
     std::vector<std::string> warnings;   // complete messages with file:line
     std::vector<std::string> deck_files; // for runtime messages: loc.file indexes this
 

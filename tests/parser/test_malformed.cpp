@@ -119,7 +119,7 @@ const std::vector<Case> kCases = {
     {"bad_enum_value.xml", nullptr, 3, {"CONTROL_ANALYSIS.TIME: INT_MTH=\"RUNGE_KUTA\"", "expected one of EULER RUNGE_KUTTA", "(did you mean \"RUNGE_KUTTA\"?)"}},
     {"bad_enum_with_suggestion.xml", nullptr, 9, {"INITIAL.JOINT_STATUS STATUS=\"LOCKED\"", "expected one of FREE LOCK", "(did you mean \"LOCK\"?)"}},
     {"text_in_element.xml", nullptr, 5, {"BODY.RIGID \"Arm_bod\": ", "unexpected text content"}},
-    {"not_implemented_keyword.xml", nullptr, 6, {"SURFACE.PLANE \"Seat_pln\": ", "SURFACE.PLANE is not implemented yet", "contact", "<DISABLE>"}},
+    {"not_implemented_keyword.xml", nullptr, 6, {"SURFACE.CYLINDER \"Seat_cyl\": ", "SURFACE.CYLINDER is not implemented yet", "contact", "<DISABLE>"}},
     {"compensate_fe_heavier_than_target.xml", nullptr, 5, {"BODY.RIGID \"Arm_bod\" COMPENSATE=\"ON\"", "cannot be compensated", "7.8 kg", "MASS is 1 kg"}},
     {"encrypted_block.xml", nullptr, 6, {"FE_MODEL.ENCRYPTED", "encrypted deck content cannot be read"}},
     // Finite elements: the message points at the table row, the material or the support.
@@ -130,6 +130,12 @@ const std::vector<Case> kCases = {
     {"fe_isolin_nu_half.xml", nullptr, 25, {"MATERIAL.ISOLIN", "NU = 0.5 must lie in (-1, 0.5)"}},
     {"fe_mooney_rivlin_nu_outside_b30.xml", nullptr, 25, {"MATERIAL.MOONEY_RIVLIN", "NU = 0.3 must lie in (0.460, 0.499)", "B.30"}},
     {"fe_foam_curve_not_monotone.xml", nullptr, 35, {"MATERIAL.FOAM", "LOAD_FUNC", "must not decrease", "(-0.5, -100000) to (-0.2, -150000)"}},
+    // Contact
+    {"contact_unknown_surface.xml", nullptr, 28, {"CONTACT.MB_MB \"Drop\"", "SLAVE_SURFACE", "Shell"}},
+    {"contact_char_not_monotone.xml", nullptr, 19, {"CHARACTERISTIC.CONTACT", "LOAD_FUNC", "must not fall", "XI=0.01 YI=1000 to row 3"}},
+    {"contact_two_planes.xml", nullptr, 29, {"CONTACT.MB_MB \"Drop\"", "are both planes"}},
+    {"contact_no_characteristic.xml", nullptr, 28, {"no contact characteristic for the pair", "CONTACT_FORCE.CHAR"}},
+    {"contact_char_is_load.xml", nullptr, 29, {"CONTACT_FORCE.CHAR", "needs a CHARACTERISTIC.CONTACT"}},
     {"fe_node_supported_twice.xml", nullptr, 29, {"SUPPORT \"Pad2_sup\": node 4 is already supported", "fe_node_supported_twice.xml:28", "one body"}},
     {"fe_shell_with_mooney_rivlin.xml", nullptr, 26, {"(SHELL4)", "has no plane-stress (shell, membrane) kernel"}},
     {"fe_rigid_element_two_bodies.xml", nullptr, 35, {"RIGID_ELEMENT \"Pad_rig\": node 1 is supported on BODY \"Arm_bod\"", "node 7 on BODY \"Hand_bod\"", "fe_rigid_element_two_bodies.xml:33", "moves with one body"}},

@@ -1,0 +1,242 @@
+#include "solver/contact/contact.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace occ::solver::contact {
+namespace {
+
+struct Placed {   // a surface in the reference space at the current stage
+    Vec3 c = Vec3::Zero();
+    Mat3 R = Mat3::Identity();
+};
+
+Placed place(const mb::MbState& st, const Surface& s) {
+    Placed p;
+    if (s.body < 0) {
+        p.c = s.frame.origin;
+        p.R = s.frame.rot;
+        return p;
+    }
+    const auto b = static_cast<size_t>(s.body);
+    p.c = st.body_pos[b] + st.body_rot[b] * s.frame.origin;
+    p.R = st.body_rot[b] * s.frame.rot;
+    return p;
+}
+
+// The plane's P1 and edges in the reference space.
+void place_plane(const mb::MbState& st, const Surface& s, Vec3& p1, Vec3& e1, Vec3& e2) {
+    if (s.body < 0) {
+        p1 = s.p1, e1 = s.e1, e2 = s.e2;
+        return;
+    }
+    const auto b = static_cast<size_t>(s.body);
+    const Mat3& R = st.body_rot[b];
+    p1 = st.body_pos[b] + R * s.p1;
+    e1 = R * s.e1;
+    e2 = R * s.e2;
+}
+
+Ellipsoid ellipsoid_of(const Surface& s) { return Ellipsoid{s.semi_axis, s.degree}; }
+
+ContactPoint geometry(const Model& model, const mb::MbState& st, const ContactPair& pair, const Vec3& guess) {
+    const Surface& M = model.surfaces[static_cast<size_t>(pair.master)];
+    const Surface& S = model.surfaces[static_cast<size_t>(pair.slave)];
+    Vec3 p1, e1, e2;
+    if (M.kind == SurfaceKind::Plane) {
+        place_plane(st, M, p1, e1, e2);
+        const Placed s = place(st, S);
+        return ellipsoid_plane(s.c, s.R, ellipsoid_of(S), p1, e1, e2);
+    }
+    if (S.kind == SurfaceKind::Plane) {   // the plane is the slave: the same test, seen from the other side
+        place_plane(st, S, p1, e1, e2);
+        const Placed m = place(st, M);
+        ContactPoint cp = ellipsoid_plane(m.c, m.R, ellipsoid_of(M), p1, e1, e2);
+        std::swap(cp.point_master, cp.point_slave);
+        cp.normal = -cp.normal;
+        return cp;
+    }
+    const Placed m = place(st, M), s = place(st, S);
+    return ellipsoid_ellipsoid(m.c, m.R, ellipsoid_of(M), s.c, s.R, ellipsoid_of(S), guess);
+}
+
+// Velocity of the world point x moving with body b (the reference space: at rest).
+Vec3 point_velocity(const mb::MbState& st, int body, const Vec3& x) {
+    if (body < 0) return Vec3::Zero();
+    const auto b = static_cast<size_t>(body);
+    return st.body_vel[b] + st.body_omega[b].cross(x - st.body_pos[b]);
+}
+
+void add_load(mb::MbState& st, ContactState& cs, int body, const Vec3& x, const Vec3& F) {
+    if (body < 0) return;
+    const auto b = static_cast<size_t>(body);
+    const Vec3 T = (x - st.body_com[b]).cross(F);
+    st.stage_force[b] += F;
+    st.stage_torque[b] += T;
+    cs.load_force[b] += F;
+    cs.load_torque[b] += T;
+}
+
+double friction_coefficient(const Model& model, const Contact& c, double speed) {
+    return c.friction_function >= 0 ? model.functions[static_cast<size_t>(c.friction_function)](speed) : c.friction;
+}
+
+// Evaluates every pair at the stage in st, applies the loads, sets cs.last_power.
+void apply_contact_loads(const Model& model, mb::MbState& st, ContactState& cs) {
+    for (auto* v : {&cs.load_force, &cs.load_torque}) std::fill(v->begin(), v->end(), Vec3::Zero());
+    double power = 0;
+    for (size_t ci = 0; ci < model.contacts.size(); ++ci) {
+        const Contact& C = model.contacts[ci];
+        for (int k = cs.first[ci]; k < cs.first[ci + 1]; ++k) {
+            const auto i = static_cast<size_t>(k);
+            const ContactPair& pair = C.pairs[static_cast<size_t>(k - cs.first[ci])];
+            PairValue& out = cs.out[i];
+            out = PairValue{};
+            out.point = geometry(model, st, pair, cs.guess[i]);
+            const ContactPoint& cp = out.point;
+            if (cs.commit_now) {
+                if (!cp.touching) cs.history[i] = mb::CharHistory{};   // apart: the next contact loads afresh
+                cs.guess[i] = cp.normal;
+            }
+            if (!cp.touching) continue;
+            const Characteristic& ch = model.characteristics[static_cast<size_t>(pair.characteristic)];
+            const int bm = model.surfaces[static_cast<size_t>(pair.master)].body;
+            const int bs = model.surfaces[static_cast<size_t>(pair.slave)].body;
+            // Both forces act at one point, the midpoint of the two surface points (on the normal
+            // line for a plane): equal, opposite and collinear, so momentum and angular momentum
+            // are exchanged, never made.
+            const Vec3 x = 0.5 * (cp.point_master + cp.point_slave);
+            const Vec3 v_rel = point_velocity(st, bs, x) - point_velocity(st, bm, x);
+            const double vn = v_rel.dot(cp.normal);
+            out.rate = -vn;
+            if (cs.commit_now) mb::char_commit(ch, cs.history[i], cp.penetration);
+            const double Fn = std::max(0.0, mb::char_elastic(ch, cs.history[i], cp.penetration) +
+                                                mb::char_damping(model, ch, out.rate) + C.damp_coef * out.rate);
+            out.normal_force = Fn;
+            Vec3 F = Fn * cp.normal;
+            const Vec3 vt = v_rel - vn * cp.normal;
+            const double speed = vt.norm();
+            const double mu = friction_coefficient(model, C, speed);
+            if (mu > 0 && Fn > 0) F -= mu * Fn / std::sqrt(speed * speed + kFrictionSlip * kFrictionSlip) * vt;
+            out.force = F;
+            add_load(st, cs, bs, x, F);
+            add_load(st, cs, bm, x, -F);
+            power += F.dot(v_rel);
+        }
+    }
+    cs.last_power = power;
+}
+
+double held_power(const mb::MbState& st, const std::vector<Vec3>& force, const std::vector<Vec3>& torque) {
+    double p = 0;
+    for (size_t b = 0; b < force.size(); ++b) {
+        const Vec3& w = st.body_omega[b];
+        p += force[b].dot(st.body_vel[b] + w.cross(st.body_com[b] - st.body_pos[b])) + torque[b].dot(w);
+    }
+    return p;
+}
+
+}  // namespace
+
+void contact_hook(const Model& model, mb::MbState& st, double time, const double* q, const double* u, void* user) {
+    ContactState& cs = *static_cast<ContactState*>(user);
+    mb::restraint_hook(model, st, time, q, u, cs.restraints);
+    // committed at the evaluations at the state itself (mb::restraint_hook's rule)
+    const int stages = model.control.method == IntegrationMethod::RungeKutta4 ? 4 : 1;
+    cs.commit_now = cs.in_step ? (cs.calls == 0 || cs.calls >= stages) : (q == st.q.data() && u == st.u.data());
+    apply_contact_loads(model, st, cs);
+    cs.commit_now = false;
+    if (!cs.in_step) return;
+    if (cs.calls < stages) {
+        cs.stage_power[static_cast<size_t>(cs.calls)] = cs.last_power;
+        if (cs.calls == 0 && stages == 1) {
+            cs.first_force = cs.load_force;   // same sizes: no allocation
+            cs.first_torque = cs.load_torque;
+        }
+    }
+    ++cs.calls;
+}
+
+void init_contacts(const Model& model, mb::MbState& st, mb::RestraintState& rs, ContactState& cs) {
+    cs = ContactState{};
+    cs.restraints = &rs;
+    const size_t nc = model.contacts.size(), nb = model.bodies.size();
+    cs.first.assign(nc + 1, 0);
+    for (size_t c = 0; c < nc; ++c) cs.first[c + 1] = cs.first[c] + static_cast<int>(model.contacts[c].pairs.size());
+    const auto np = static_cast<size_t>(cs.first[nc]);
+    cs.out.assign(np, PairValue{});
+    cs.history.assign(np, mb::CharHistory{});
+    cs.guess.assign(np, Vec3::Zero());
+    cs.keep_loads = model.control.method == IntegrationMethod::Euler;
+    for (auto* v : {&cs.load_force, &cs.load_torque, &cs.first_force, &cs.first_torque}) v->assign(nb, Vec3::Zero());
+    if (np == 0) return;
+    st.hook = contact_hook;
+    st.hook_user = &cs;
+    mb::forward(model, st);   // the initial accelerations include the contact loads (and commit)
+}
+
+void step_with_contacts(const Model& model, mb::MbState& st, mb::RestraintState& rs, ContactState& cs, double dt) {
+    if (cs.out.empty()) {
+        mb::step_with_restraints(model, st, rs, dt);
+        return;
+    }
+    cs.in_step = true;
+    cs.calls = 0;
+    mb::step_with_restraints(model, st, rs, dt);
+    cs.in_step = false;
+    if (st.failed) return;
+    // The work with the kernel's quadrature (docs/theory-multibody.md section 6): RK4 the
+    // stage powers 1 2 2 1; Euler the trapezoid of the held loads with the start and end velocities.
+    if (model.control.method == IntegrationMethod::RungeKutta4) {
+        const auto& P = cs.stage_power;
+        cs.work += dt / 6 * (P[0] + 2 * P[1] + 2 * P[2] + P[3]);
+    } else {
+        cs.work += 0.5 * dt * (cs.stage_power[0] + held_power(st, cs.first_force, cs.first_torque));
+    }
+}
+
+Vec3 contact_force(const Model&, const ContactState& cs, int c) {
+    Vec3 F = Vec3::Zero();
+    for (int k = cs.first[static_cast<size_t>(c)]; k < cs.first[static_cast<size_t>(c) + 1]; ++k)
+        F += cs.out[static_cast<size_t>(k)].force;
+    return F;
+}
+
+std::vector<ContactPoint> initial_penetrations(const Model& model) {
+    mb::MbState st;
+    mb::init(model, st);
+    std::vector<ContactPoint> out;
+    for (const Contact& C : model.contacts)
+        for (const ContactPair& p : C.pairs) out.push_back(geometry(model, st, p, Vec3::Zero()));
+    return out;
+}
+
+std::string contact_summary(const Model& model) {
+    if (model.contacts.empty()) return "";
+    std::ostringstream o;
+    const std::vector<ContactPoint> initial = initial_penetrations(model);
+    o << "\ncontacts: " << model.contacts.size() << " (CONTACT.MB_MB)\n";
+    std::size_t k = 0;
+    for (const Contact& C : model.contacts) {
+        o << "  " << C.name << ": " << C.pairs.size() << " pair(s)";
+        if (C.friction_function >= 0) o << ", friction FRIC_FUNC";
+        else if (C.friction > 0) o << ", friction " << C.friction;
+        o << "\n";
+        for (const ContactPair& p : C.pairs) {
+            const ContactPoint& cp = initial[k++];
+            o << "    " << model.surfaces[static_cast<std::size_t>(p.master)].name << " (master) - "
+              << model.surfaces[static_cast<std::size_t>(p.slave)].name << " (slave), "
+              << model.characteristics[static_cast<std::size_t>(p.characteristic)].name;
+            if (cp.touching) {
+                char b[96];
+                std::snprintf(b, sizeof b, "; starts penetrating by %.4g m", cp.penetration);
+                o << b;
+            }
+            o << "\n";
+        }
+    }
+    return o.str();
+}
+
+}  // namespace occ::solver::contact

@@ -1,0 +1,88 @@
+#pragma once
+// Multibody contact (CONTACT.MB_MB): penalty forces between ellipsoids and planes on bodies.
+// Each pair of the model's contacts is evaluated at every stage of the multibody integrator
+// through the kernel's LoadHook (after the restraints and point loads, whose hook it calls),
+// so contact keeps the integrator's order. Per pair, at a stage:
+//   geometry (geometry.hpp): penetration delta, normal n (master -> slave), the two points;
+//   normal force  F_n = max(0, char(delta) + (DAMP_COEF_char + DAMP_COEF) d delta/dt), the
+//                 characteristic a CHARACTERISTIC.CONTACT with its hysteresis (history
+//                 committed at the states, reset when the pair separates);
+//   friction      F_t = -mu F_n v_t / sqrt(|v_t|^2 + v_eps^2) (regularised Coulomb, v_eps =
+//                 kFrictionSlip; mu FRIC_COEF or FRIC_FUNC(|v_t|));
+//   the slave gets F_n n + F_t at its point, the master the opposite at its point.
+// The contact energy is the work the contact forces took from the bodies, integrated with the
+// kernel's own quadrature (stored + dissipated). Theory: docs/theory-contact.md.
+//
+//   mb::init(model, st); mb::init_restraints(model, st, rs);
+//   contact::ContactState cs; contact::init_contacts(model, st, rs, cs);   // installs the hook
+//   while (...) { mb::clear_loads(st); ...; contact::step_with_contacts(model, st, rs, cs, dt); }
+//
+// The states must not move while the hook is installed (st.hook_user points at cs).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "solver/contact/geometry.hpp"
+#include "solver/mb/characteristic.hpp"
+#include "solver/mb/multibody.hpp"
+#include "solver/mb/mb_state.hpp"
+#include "solver/mb/restraints.hpp"
+
+namespace occ::solver::contact {
+
+// Sliding speed below which Coulomb friction is regularised (m/s): a sticking contact creeps
+// at about this speed times the ratio of the tangential load to mu F_n.
+constexpr double kFrictionSlip = 1e-3;
+
+// What a pair measured at its last evaluation.
+struct PairValue {
+    ContactPoint point;            // geometry (touching, penetration, normal, points)
+    double rate = 0;               // d penetration / dt (m/s)
+    double normal_force = 0;       // F_n >= 0 (N)
+    Vec3 force = Vec3::Zero();     // on the slave (N, reference space), friction included
+};
+
+struct ContactState {
+    mb::RestraintState* restraints = nullptr;    // chained: its hook runs first
+    // ---- per pair (flat over the contacts, Model order: first[c] .. first[c + 1]) ----
+    std::vector<int> first;
+    std::vector<PairValue> out;                  // last evaluation
+    std::vector<mb::CharHistory> history;        // committed at the states
+    std::vector<Vec3> guess;                     // last normal (warm start of ellipsoid pairs)
+    // ---- integrated over the run ----
+    double work = 0;                             // of the contact forces on the bodies
+    // ---- step bookkeeping (as mb::RestraintState's) ----
+    bool in_step = false;
+    int calls = 0;
+    bool commit_now = false;
+    std::array<double, 4> stage_power{};
+    double last_power = 0;
+    bool keep_loads = false;                     // Euler: the first evaluation's loads are held over the step
+    std::vector<Vec3> load_force, load_torque;   // per body, this evaluation (about the centre of gravity)
+    std::vector<Vec3> first_force, first_torque;
+};
+
+// After mb::init_restraints: sizes the state and, when the model has contacts, installs the
+// composite hook (restraints, point loads, contacts) and calls mb::forward.
+void init_contacts(const Model& model, mb::MbState& st, mb::RestraintState& rs, ContactState& cs);
+
+// mb::step_with_restraints plus the contact work of the step (the kernel's quadrature).
+void step_with_contacts(const Model& model, mb::MbState& st, mb::RestraintState& rs, ContactState& cs, double dt);
+
+// The LoadHook (user = ContactState*).
+void contact_hook(const Model& model, mb::MbState& st, double time, const double* q, const double* u, void* user);
+
+// The contact energy: work taken from the bodies so far (J).
+inline double contact_energy(const ContactState& cs) { return -cs.work; }
+
+// Resultant force of contact c on its slave surfaces at the last evaluation (reference space).
+Vec3 contact_force(const Model& model, const ContactState& cs, int c);
+
+// Penetration of every pair in the initial state, flat as ContactState::out.
+std::vector<ContactPoint> initial_penetrations(const Model& model);
+
+// `occusim check`: every contact, its pairs and characteristics, and the pairs that start
+// penetrating (with their depth). Empty for a model without contacts.
+std::string contact_summary(const Model& model);
+
+}  // namespace occ::solver::contact

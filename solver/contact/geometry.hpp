@@ -1,0 +1,79 @@
+#pragma once
+// Multibody contact geometry: super-ellipsoids against bounded planes and against each other.
+// Everything is expressed through the support function h(d) = max_{x in E} d.x of a convex
+// body (Schneider, "Convex Bodies: The Brunn-Minkowski Theory", 1.7): the support function
+// of a super-ellipsoid has a closed form, and the penetration depth of two convex bodies is
+// the minimum over unit directions of the support function of their Minkowski difference.
+// No function here allocates: they run at every integrator stage.
+#include "solver/model/function.hpp"   // Vec3, Mat3
+
+namespace occ::solver::contact {
+
+// A super-ellipsoid in its own frame: (|x|/a)^n + (|y|/b)^n + (|z|/c)^n = 1, n = degree >= 2
+// (MADYMO SURFACE.ELLIPSOID SEMI_AXIS DEGREE).
+struct Ellipsoid {
+    Vec3 semi_axis;
+    int degree = 2;
+};
+
+// Support function and support point, d in the ellipsoid's own frame, any length (h is
+// positively homogeneous of degree 1). With p = n / (n - 1) (the dual exponent, 1/p + 1/n = 1):
+//   h(d) = (sum_i |a_i d_i|^p)^(1/p),   x_i = a_i sign(d_i) (|a_i d_i| / h)^(1/(n-1)).
+// n = 2 is the ellipsoid h = |A d|, x = A^2 d / h. d = 0 gives h = 0, x = 0.
+double support(const Ellipsoid& e, const Vec3& d);
+Vec3 support_point(const Ellipsoid& e, const Vec3& d);
+
+// Both at once and the Hessian of h, H = dx/dd (symmetric, H d = 0), for the minimisation:
+//   H = q (diag(a_i |x_i| / |a_i d_i|) - x x^T / h),  q = 1 / (n - 1).
+// For n > 2 the diagonal is unbounded where a component d_i -> 0 (the flat face of a boxy
+// body has zero curvature, so its normal-to-point map is infinitely steep); it is evaluated
+// with |a_i d_i| floored at 1e-20 h so that it stays finite.
+double support_hessian(const Ellipsoid& e, const Vec3& d, Vec3& x, Mat3& H);
+
+// The result of a pair test. `penetration` > 0: overlapping by that depth along `normal`;
+// <= 0: apart (for the ellipsoid-ellipsoid case its magnitude is a lower bound of the gap, only
+// its sign matters). `normal` (unit, world frame) points from the master surface into the slave
+// (the direction the slave is pushed). point_master / point_slave: world points on each surface
+// where the forces act (point_slave = the point of the slave deepest inside the master,
+// point_master = the point of the master deepest inside the slave); the force on the slave is
+// +F normal at point_slave, on the master -F normal at point_master.
+struct ContactPoint {
+    bool touching = false;   // penetration > 0 and (planes) within the plane's bounds
+    double penetration = 0;
+    Vec3 normal = Vec3::Zero(), point_master = Vec3::Zero(), point_slave = Vec3::Zero();
+};
+
+// Ellipsoid (slave; centre c, rotation R = world-from-local) against a bounded plane (master):
+// the parallelogram p1 + s e1 + t e2, s, t in [0, 1], contact side n = e1 x e2 / |e1 x e2|
+// (MADYMO SURFACE.PLANE, e1 = P2 - P1, e2 = P3 - P1). penetration = h_E(-n) - n.(c - p1), the
+// depth of the ellipsoid's deepest point below the plane. Touching when
+//   0 < penetration < h_E(n) + h_E(-n)   (some of the ellipsoid is still in front: a body that
+//                                          has passed wholly through, or lies behind, is free)
+// and the deepest point projected onto the plane lies inside the parallelogram. A centre
+// behind the plane with part of the body still in front touches (deep penetration keeps
+// being pushed back out). point_slave = the deepest point, point_master = its projection onto
+// the plane, normal = n. The fields are filled whether touching or not; a degenerate plane
+// (e1 x e2 = 0) never touches.
+ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, const Vec3& p1, const Vec3& e1,
+                             const Vec3& e2);
+
+// Ellipsoid master (cm, Rm) against ellipsoid slave (cs, Rs). The Minkowski difference
+// K = M - S = {m - s} has the support function, over world directions d,
+//   g(d) = h_M(d) + h_S(-d) - d.(cs - cm),   h_M(d) = support(em, Rm^T d),
+// and delta = min_{|d| = 1} g(d) is the signed distance of the origin inside K: delta > 0 iff
+// the bodies overlap, and then it is the smallest translation separating them, the minimiser
+// d* the normal (master -> slave); delta < 0 is minus their distance.
+// g is minimised by damped Newton in a tangent chart of the sphere (geometry.cpp), from
+// `guess` when it is non-zero (the previous step's normal), else from (cs - cm) / |cs - cm|,
+// else (coincident centres) from the best principal axis of the two bodies. At most 50 Newton
+// steps; it stops at a Newton decrement of 1e-13 |g| (+ round-off), or as soon as some
+// direction has g < 0 (then the bodies are apart: penetration = that g, whose magnitude is a
+// lower bound of the gap). Converges to ~1e-13 relative in delta when the minimiser is not at
+// a flat face of a boxy body (n > 2, where g is not twice differentiable; see geometry.cpp).
+// A bounded search can still end in a local minimum of g when the start lies in its basin
+// (deep overlap of elongated bodies); the warm start keeps the normal continuous in time.
+// point_master = cm + Rm support_point(em, Rm^T d*), point_slave = cs + Rs support_point(es, -Rs^T d*).
+ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid& em, const Vec3& cs, const Mat3& Rs,
+                                 const Ellipsoid& es, const Vec3& guess = Vec3::Zero());
+
+}  // namespace occ::solver::contact

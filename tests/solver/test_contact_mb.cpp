@@ -1,0 +1,224 @@
+// CONTACT.MB_MB against closed forms: a ball dropped on a plane rebounds to the height its
+// characteristic's hysteresis leaves (elastic: the drop height); a ball on a tilted plane slides
+// with g (sin a - mu cos a) when it cannot turn, and rolls with 5/7 g sin a when it can and
+// friction holds it; two ellipsoids colliding in free space exchange momentum and angular
+// momentum and never make any. Each tolerance is argued next to it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "solver/contact/contact.hpp"
+#include "support/verification.hpp"
+#include "test_deck_util.hpp"
+
+using namespace occ::solver;
+using occ::solver::testing::model_of;
+
+namespace {
+
+constexpr double kG = 9.81, kPi = 3.14159265358979323846;
+
+// A model stepped with its restraints and contacts (the run loop of simulation.cpp).
+struct ContactStepper {
+    Model model;
+    mb::MbState st;
+    mb::RestraintState rs;
+    contact::ContactState cs;
+    explicit ContactStepper(Model m) : model(std::move(m)) {
+        mb::init(model, st);
+        mb::init_restraints(model, st, rs);
+        contact::init_contacts(model, st, rs, cs);
+    }
+    ContactStepper(const ContactStepper&) = delete;   // cs and rs are pointed at by the hook
+    void step(double dt) {
+        mb::clear_loads(st);
+        contact::step_with_contacts(model, st, rs, cs, dt);
+        ASSERT_FALSE(st.failed);
+    }
+};
+
+std::string head(double t_end, double dt, const char* method = "RUNGE_KUTTA") {
+    char b[256];
+    std::snprintf(b, sizeof b, "  <CONTROL_ANALYSIS.TIME TIME_END=\"%.17g\" TIME_STEP=\"%.17g\" INT_MTH=\"%s\"/>\n", t_end, dt,
+                  method);
+    return b;
+}
+
+// A 1 kg ball of radius 0.05 m on a free joint, its centre `z0` above a plane z = 0 (a 2 m
+// square in the reference space), gravity (gx, 0, gz); `chr` the contact characteristic, `fric`
+// extra CONTACT.MB_MB attributes, `inertia` the ball's Ixx = Iyy = Izz.
+std::string ball_deck(double t_end, double dt, double z0, const std::string& chr, double gx, double gz,
+                      const std::string& fric = "", double inertia = 0.001) {
+    char b[2048];
+    std::snprintf(b, sizeof b, R"(  <SYSTEM.REF_SPACE NAME="Ground">
+    <SURFACE.PLANE NAME="Floor" POINT_1="-1 -1 0" POINT_2="1 -1 0" POINT_3="-1 1 0"/>
+  </SYSTEM.REF_SPACE>
+  <SYSTEM.MODEL NAME="S">
+    <BODY.RIGID NAME="Ball" MASS="1" INERTIA="%.17g %.17g %.17g 0 0 0"/>
+    <JOINT.FREE NAME="Free"><CRDSYS_OBJECT_2.MB BODY="Ball"/></JOINT.FREE>
+    <INITIAL.JOINT_POS JOINT="Free" D3="%.17g"/>
+    <SURFACE.ELLIPSOID NAME="Shell" SEMI_AXIS="0.05 0.05 0.05"><CRDSYS_OBJECT_1.MB BODY="Ball"/></SURFACE.ELLIPSOID>
+  </SYSTEM.MODEL>
+  <LOAD.SYSTEM_ACC AX_FUNC="gx" AZ_FUNC="gz" SYSTEM_LIST="S"/>
+  <CONTACT.MB_MB NAME="Drop" MASTER_SURFACE="/Ground/Floor" SLAVE_SURFACE="/S/Shell" %s>
+    <CONTACT_FORCE.CHAR CHAR="ball_chr"/>
+  </CONTACT.MB_MB>
+  <OUTPUT_CONTACT NAME="drop_force" CONTACT="Drop"/>
+)",
+                  inertia, inertia, inertia, z0, fric.c_str());
+    return head(t_end, dt) + occ::solver::testing::constant("gx", gx) + occ::solver::testing::constant("gz", gz) + chr + b;
+}
+
+std::string characteristic(double k, double k_unload) {
+    std::string c = occ::solver::testing::linear("ball_load", k);
+    char b[256];
+    if (k_unload > 0)
+        std::snprintf(b, sizeof b, "  <CHARACTERISTIC.CONTACT NAME=\"ball_chr\" LOAD_FUNC=\"ball_load\" HYS_MODEL=\"2\" HYS_SLOPE=\"%.17g\"/>\n",
+                      k_unload);
+    else
+        std::snprintf(b, sizeof b, "  <CHARACTERISTIC.CONTACT NAME=\"ball_chr\" LOAD_FUNC=\"ball_load\"/>\n");
+    return c + b;
+}
+
+}  // namespace
+
+// Dropped from h0 = 0.1 m above touching onto a linear characteristic k = 1e5 N/m. Closed form
+// (energy, gravity acting throughout): the deepest penetration d solves k d^2 / 2 = m g (h0 + d);
+// elastic, the ball comes back to h0. With HYS_MODEL 2 (unloading slope k_u = 4 k) the force drops
+// along k_u from (d, k d): it separates at d_s = d - k d / k_u having got back (k d)^2 / (2 k_u) -
+// m g (d - d_s), and rises to that over m g, less d_s, above touching. Tolerance 2e-3: RK4 at
+// omega dt = 0.006 is exact to 1e-9 inside the contact; what is left is the kink of the force at
+// touching and separation, which a step straddles (an energy error at most of order
+// k (v dt)^2 / 2 = 4e-5 J against 1 J per crossing; measured 7e-7 relative).
+TEST(ContactMb, BallDroppedOnAPlaneReboundsToTheHeightItsHysteresisLeaves) {
+    const double r = 0.05, h0 = 0.1, k = 1e5, m = 1, dt = 2e-5;
+    double worst = 0;
+    for (double ku : {0.0, 4e5}) {
+        ContactStepper s(model_of(ball_deck(0.5, dt, r + h0, characteristic(k, ku), 0, -kG), "ball_drop"));
+        const double d = (m * kG + std::sqrt(m * kG * m * kG + 2 * k * m * kG * h0)) / k;
+        double expect = h0;
+        if (ku > 0) {
+            const double ds = d - k * d / ku;
+            expect = ((k * d) * (k * d) / (2 * ku) - m * kG * (d - ds)) / (m * kG) - ds;
+        }
+        double deepest = 0, peak = -1, z_prev = r + h0;
+        bool bounced = false;
+        for (int i = 0; i < 25000; ++i) {
+            s.step(dt);
+            const double z = s.st.body_pos[0].z();
+            deepest = std::max(deepest, r - z);
+            if (z < r) bounced = true;
+            if (bounced && z > r) peak = std::max(peak, z - r);
+            if (bounced && z > r && z < z_prev && peak > 0) break;   // past the rebound's top
+            z_prev = z;
+        }
+        ASSERT_TRUE(bounced);
+        EXPECT_NEAR(deepest, d, 1e-3 * d) << "k_u " << ku;
+        const double rel = std::abs(peak - expect) / expect;
+        EXPECT_LT(rel, 2e-3) << "k_u " << ku << ": rebound " << peak << " m, closed form " << expect << " m";
+        worst = std::max(worst, rel);
+    }
+    occ_test::record(occ_test::current_test(), "rebound height vs closed form (elastic and HYS_MODEL 2)", worst, 2e-3,
+                     "relative");
+}
+
+// A ball resting on a plane tilted by a = 30 degrees (gravity tilted instead: g (sin a, 0, -cos a)),
+// started at its static penetration. (1) It cannot turn (inertia 1e6 kg m^2) and mu = 0.2: it
+// slides with x = g (sin a - mu cos a) t^2 / 2. (2) A solid ball (2/5 m r^2) with mu = 0.5 >
+// 2/7 tan a: friction holds the contact point, it rolls with 5/7 g sin a and omega r = v.
+// Tolerance 2e-3 relative on the distance after 0.3 s, from the friction regularisation
+// (kFrictionSlip v_eps = 1 mm/s): the slider starts with less than full friction until it moves
+// faster than v_eps, which loses the impulse mu g cos a v_eps / a per unit mass (the integral of
+// 1 - s / sqrt(1 + s^2) over s > 0 is 1) and takes it mu g cos a v_eps T / a further: 1.1e-3 of
+// the distance (measured 9.1e-4). Rolling, the contact point creeps at about v_eps times the
+// friction it needs over mu F_n (measured 1.4e-4).
+TEST(ContactMb, BallOnATiltedPlaneSlidesOrRollsAsCoulombSays) {
+    const double r = 0.05, k = 1e6, a = 30 * kPi / 180, T = 0.3, dt = 2e-5;
+    const double gx = kG * std::sin(a), gz = -kG * std::cos(a), d0 = -gz / k;
+    double worst = 0;
+    struct Case {
+        double mu, inertia, accel;
+        const char* name;
+    };
+    const Case cases[] = {{0.2, 1e6, kG * (std::sin(a) - 0.2 * std::cos(a)), "sliding"},
+                          {0.5, 0.4 * r * r, 5.0 / 7.0 * kG * std::sin(a), "rolling"}};
+    for (const Case& c : cases) {
+        char fric[64];
+        std::snprintf(fric, sizeof fric, "FRIC_COEF=\"%.17g\"", c.mu);
+        ContactStepper s(model_of(ball_deck(T, dt, r - d0, characteristic(k, 0), gx, gz, fric, c.inertia), "ball_incline"));
+        const int n = static_cast<int>(std::lround(T / dt));
+        for (int i = 0; i < n; ++i) s.step(dt);
+        const double x = s.st.body_pos[0].x(), expect = 0.5 * c.accel * T * T;
+        const double rel = std::abs(x - expect) / expect;
+        EXPECT_LT(rel, 2e-3) << c.name << ": " << x << " m, closed form " << expect << " m";
+        EXPECT_NEAR(s.st.body_pos[0].z(), r - d0, 1e-6) << c.name << ": it stays on the plane";
+        if (c.inertia < 1) {   // rolling: the contact point is at rest
+            const double v = s.st.body_vel[0].x(), w = s.st.body_omega[0].y();
+            EXPECT_NEAR(w * r, v, 2e-3 * v) << "omega r against v";
+        }
+        worst = std::max(worst, rel);
+    }
+    occ_test::record(occ_test::current_test(), "distance after 0.3 s vs closed form (sliding, rolling)", worst, 2e-3,
+                     "relative");
+}
+
+// Two free ellipsoids (semi-axes 0.1 0.06 0.05 m, 1 kg, isotropic inertia 0.002 kg m^2 so that
+// angular momentum is I omega exactly) collide off-centre at 2 m/s without gravity, elastic
+// characteristic 1e5 N/m. Every stage's forces are equal, opposite and act at one point, so the
+// total momentum and the angular momentum about the origin stay what they were to round-off
+// (1e-12 and 1e-10 of their size: a few ulp per step over 20 000 steps; a force pair off one
+// line would change the angular momentum by its couple, of order 1e-3 here); the kinetic energy after they separate is the one before, to the kink
+// error of the touching and separating steps (k (v dt)^2 / 2 = 2e-5 of it, measured below).
+TEST(ContactMb, TwoEllipsoidsCollidingKeepMomentumAngularMomentumAndEnergy) {
+    const double dt = 1e-5;
+    std::string d = head(0.2, dt);
+    d += occ::solver::testing::linear("ell_load", 1e5);
+    d += "  <CHARACTERISTIC.CONTACT NAME=\"ell_chr\" LOAD_FUNC=\"ell_load\"/>\n  <SYSTEM.MODEL NAME=\"S\">\n";
+    for (const char* b : {"A", "B"}) {
+        const bool a = b[0] == 'A';
+        d += std::string("    <BODY.RIGID NAME=\"") + b + "\" MASS=\"1\" INERTIA=\"0.002 0.002 0.002 0 0 0\"/>\n" +
+             "    <JOINT.FREE NAME=\"J" + b + "\"><CRDSYS_OBJECT_2.MB BODY=\"" + b + "\"/></JOINT.FREE>\n" +
+             "    <INITIAL.JOINT_POS JOINT=\"J" + b + "\" D1=\"" + (a ? "-0.2" : "0.2") + "\" D2=\"" + (a ? "0.03" : "0") +
+             "\" R3=\"" + (a ? "0.3" : "-0.2") + "\"/>\n" +
+             (a ? "    <INITIAL.JOINT_VEL JOINT=\"JA\" V1=\"2\" V6=\"1\"/>\n" : "") +
+             "    <SURFACE.ELLIPSOID NAME=\"E" + b + "\" SEMI_AXIS=\"0.1 0.06 0.05\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"" + b +
+             "\"/></SURFACE.ELLIPSOID>\n";
+    }
+    d += "  </SYSTEM.MODEL>\n  <CONTACT.MB_MB NAME=\"Hit\" MASTER_SURFACE=\"/S/EA\" SLAVE_SURFACE=\"/S/EB\"/>\n";
+    ContactStepper s(model_of(d, "ellipsoids"));
+    auto momentum = [&](Vec3& P, Vec3& L, double& T) {
+        P = L = Vec3::Zero();
+        T = 0;
+        for (size_t b = 0; b < 2; ++b) {
+            const Vec3 v = s.st.body_vel[b] + s.st.body_omega[b].cross(s.st.body_com[b] - s.st.body_pos[b]);
+            P += v;
+            L += s.st.body_com[b].cross(v) + 0.002 * s.st.body_omega[b];
+            T += 0.5 * v.squaredNorm() + 0.5 * 0.002 * s.st.body_omega[b].squaredNorm();
+        }
+    };
+    Vec3 P0, L0, P, L;
+    double T0, T;
+    momentum(P0, L0, T0);
+    double dP = 0, dL = 0;
+    bool touched = false;
+    for (int i = 0; i < 20000; ++i) {
+        s.step(dt);
+        momentum(P, L, T);
+        dP = std::max(dP, (P - P0).norm() / P0.norm());
+        dL = std::max(dL, (L - L0).norm() / std::max(L0.norm(), 1e-3));
+        touched = touched || s.cs.out[0].point.touching;
+    }
+    ASSERT_TRUE(touched) << "the ellipsoids never met";
+    EXPECT_FALSE(s.cs.out[0].point.touching) << "still in contact at the end";
+    EXPECT_GT(s.st.body_vel[1].x(), 0.5) << "the struck body hardly moved";
+    EXPECT_LT(dP, 1e-12);
+    EXPECT_LT(dL, 1e-10);
+    const double dT = std::abs(T - T0) / T0;
+    EXPECT_LT(dT, 2e-4) << "kinetic energy " << T << " J after, " << T0 << " J before";
+    EXPECT_LT(std::abs(contact::contact_energy(s.cs)) / T0, 2e-4) << "the contact gave back what it took";
+    occ_test::record(occ_test::current_test(), "momentum change (relative)", dP, 1e-12, "relative");
+    occ_test::record(occ_test::current_test(), "angular momentum change (relative)", dL, 1e-10, "relative");
+    occ_test::record(occ_test::current_test(), "kinetic energy after separation vs before", dT, 2e-4, "relative");
+}
