@@ -722,10 +722,10 @@ private:
         const Record* cf = ix_.child(r, "CONTACT_FORCE.CHAR");
         if (cf) {
             type = ix_.str(*cf, "CONTACT_TYPE");
-            if (type == "COMBINED")
-                ix_.fail(*cf, "CONTACT_TYPE", "COMBINED (both surfaces' characteristics in series) is not built yet: use MASTER "
-                                              "or SLAVE, or give the contact its own CHAR");
             own = contact_characteristic_ref(*cf, "CHAR");
+            if (type == "COMBINED" && own >= 0)
+                ix_.fail(*cf, "CHAR", "COMBINED puts the master's and the slave's surface CHAR in series: give CHAR "
+                                      "(the contact's own characteristic) or CONTACT_TYPE=\"COMBINED\", not both");
         }
         for (int mi : master)
             for (int si : slave) {
@@ -745,6 +745,13 @@ private:
                 p.slave = si;
                 const Surface& src = type == "SLAVE" ? S : M;
                 p.characteristic = own >= 0 ? own : src.characteristic;
+                if (type == "COMBINED") {
+                    for (const Surface* side : {&M, &S})
+                        if (side->characteristic < 0)
+                            ix_.fail(*cf, "CONTACT_TYPE", "COMBINED needs both surfaces' CHAR: \"" + side->name + "\" (" +
+                                                              m_.where(side->loc) + ") has none");
+                    p.characteristic = combined_characteristic(*cf, M.characteristic, S.characteristic);
+                }
                 if (p.characteristic < 0)
                     ix_.fail(r, cf ? "" : "MASTER_SURFACE",
                              "no contact characteristic for the pair \"" + M.name + "\" - \"" + S.name + "\": give the " +
@@ -755,6 +762,56 @@ private:
         if (C.pairs.empty()) ix_.fail(r, "", "has no pair of surfaces that can touch");
         contact_index_[&r] = static_cast<int>(m_.contacts.size());
         m_.contacts.push_back(std::move(C));
+    }
+
+    // CONTACT_TYPE=COMBINED: the two surfaces' characteristics in series, both carrying the
+    // force F at penetrations d_m(F) + d_s(F) = d. Exact for elastic curves: the combined
+    // curve has a row at every force where either has one (and extends linearly as both do).
+    int combined_characteristic(const Record& r, int cm, int cs) {
+        const auto key = std::make_pair(cm, cs);
+        if (auto it = combined_index_.find(key); it != combined_index_.end()) return it->second;
+        const Characteristic* side[2] = {&m_.characteristics[static_cast<size_t>(cm)], &m_.characteristics[static_cast<size_t>(cs)]};
+        std::vector<double> forces = {0.0};
+        for (const Characteristic* c : side) {
+            if (c->hysteresis != Hysteresis::None || c->damp_coef != 0 || c->damp_function >= 0)
+                ix_.fail(r, "CONTACT_TYPE", "COMBINED is built for elastic characteristics without damping: \"" + c->name +
+                                                "\" (" + m_.where(c->loc) + ") has " +
+                                                (c->hysteresis != Hysteresis::None ? "a HYS_MODEL" : "damping") +
+                                                " (damp the contact itself with its DAMP_COEF)");
+            const FunctionXY& L = c->load[0];
+            for (size_t i = 0; i < L.x.size(); ++i) {
+                if (L.x[i] < 0) continue;
+                if (i > 0 && L.x[i - 1] >= 0 && !(L.y[i] > L.y[i - 1]))
+                    ix_.fail(r, "CONTACT_TYPE", "COMBINED needs contact forces that rise strictly with the penetration (each "
+                                                "surface's share of it follows from the force): \"" + c->name + "\" is flat or falls "
+                                                "at penetration " + fmt(L.x[i]));
+                forces.push_back(L.y[i]);
+            }
+        }
+        std::sort(forces.begin(), forces.end());
+        forces.erase(std::unique(forces.begin(), forces.end()), forces.end());
+        // d(F) of one side: its loading function inverted on d >= 0, the end segments extended
+        auto share = [](const FunctionXY& L, double F) {
+            size_t i = 1;
+            while (i + 1 < L.x.size() && (L.x[i] <= 0 || L.y[i] < F)) ++i;
+            return L.x[i - 1] + (F - L.y[i - 1]) * (L.x[i] - L.x[i - 1]) / (L.y[i] - L.y[i - 1]);
+        };
+        FunctionXY f;
+        f.name = side[0]->name + " + " + side[1]->name + " (COMBINED)";
+        for (double F : forces) {
+            if (F < 0) continue;
+            f.x.push_back(share(side[0]->load[0], F) + share(side[1]->load[0], F));
+            f.y.push_back(F);
+        }
+        Characteristic c;
+        c.name = f.name;
+        c.contact = true;
+        c.loc = r.loc;
+        c.load = {f, reflected(f)};
+        const int index = static_cast<int>(m_.characteristics.size());
+        m_.characteristics.push_back(std::move(c));
+        combined_index_[key] = index;
+        return index;
     }
 
     void contact_output(const Record& r) {
@@ -1057,6 +1114,7 @@ private:
     std::unordered_map<const Record*, int> function_index_, body_index_, joint_index_, system_index_;
     std::unordered_map<const Record*, int> characteristic_index_, restraint_index_;
     std::unordered_map<const Record*, int> surface_index_, contact_index_;
+    std::map<std::pair<int, int>, int> combined_index_;   // (master, slave characteristic) -> COMBINED
     std::unordered_map<int, const Record*> lock_record_;   // joint -> its INITIAL.JOINT_STATUS LOCK
 };
 

@@ -222,3 +222,48 @@ TEST(ContactMb, TwoEllipsoidsCollidingKeepMomentumAngularMomentumAndEnergy) {
     occ_test::record(occ_test::current_test(), "angular momentum change (relative)", dL, 1e-10, "relative");
     occ_test::record(occ_test::current_test(), "kinetic energy after separation vs before", dT, 2e-4, "relative");
 }
+
+// CONTACT_TYPE=COMBINED: the floor's and the ball's characteristics in series. Reference: for
+// any force F the combined curve's penetration is the sum of the two curves' own (each inverted
+// by hand here), checked at the rows of both and between them, to round-off; and the ball
+// dropped from 0.1 m onto two linear springs (1e5 and 3e5 N/m) penetrates as one spring of
+// k1 k2 / (k1 + k2) = 7.5e4 N/m: k d^2 / 2 = m g (h0 + d), within 1e-4 (the RK4 step at
+// omega dt = 0.005 resolves the deepest point to (omega dt)^2 / 8 = 3e-6).
+TEST(ContactMb, CombinedCharacteristicsActInSeries) {
+    const std::string chars = occ::solver::testing::function("floor_load", "0 0\n 0.01 1000\n 0.02 3000\n") +
+                              occ::solver::testing::linear("ball_load", 2e5) +
+                              "  <CHARACTERISTIC.CONTACT NAME=\"floor_chr\" LOAD_FUNC=\"floor_load\"/>\n"
+                              "  <CHARACTERISTIC.CONTACT NAME=\"ball_chr\" LOAD_FUNC=\"ball_load\"/>\n";
+    auto deck = [&](const std::string& c) {
+        std::string d = ball_deck(0.3, 2e-5, 0.15, c, 0, -kG);
+        d.replace(d.find("POINT_3=\"-1 1 0\""), 16, "POINT_3=\"-1 1 0\" CHAR=\"floor_chr\"");
+        d.replace(d.find("SEMI_AXIS=\"0.05 0.05 0.05\""), 26, "SEMI_AXIS=\"0.05 0.05 0.05\" CHAR=\"ball_chr\"");
+        d.replace(d.find("<CONTACT_FORCE.CHAR CHAR=\"ball_chr\"/>"), 37, "<CONTACT_FORCE.CHAR CONTACT_TYPE=\"COMBINED\"/>");
+        return d;
+    };
+    const Model m = model_of(deck(chars), "combined");
+    const Characteristic& c = m.characteristics[static_cast<size_t>(m.contacts[0].pairs[0].characteristic)];
+    auto floor_share = [](double F) { return F <= 1000 ? F / 1e5 : 0.01 + (F - 1000) / 2e5; };
+    double worst = 0;
+    for (double F : {0.0, 250.0, 1000.0, 1700.0, 3000.0, 4500.0}) {
+        const double d = floor_share(F) + F / 2e5;
+        worst = std::max(worst, std::abs(c.load[0](d) - F) / std::max(F, 1.0));
+    }
+    EXPECT_LT(worst, 1e-12);
+
+    const std::string linear2 = occ::solver::testing::linear("floor_load", 1e5) + occ::solver::testing::linear("ball_load", 3e5) +
+                                "  <CHARACTERISTIC.CONTACT NAME=\"floor_chr\" LOAD_FUNC=\"floor_load\"/>\n"
+                                "  <CHARACTERISTIC.CONTACT NAME=\"ball_chr\" LOAD_FUNC=\"ball_load\"/>\n";
+    ContactStepper s(model_of(deck(linear2), "combined_drop"));
+    double deepest = 0;
+    for (int i = 0; i < 9000; ++i) {
+        s.step(2e-5);
+        deepest = std::max(deepest, 0.05 - s.st.body_pos[0].z());
+    }
+    const double k = 1e5 * 3e5 / 4e5, h0 = 0.1;
+    const double d = (kG + std::sqrt(kG * kG + 2 * k * kG * h0)) / k;
+    const double rel = std::abs(deepest - d) / d;
+    EXPECT_LT(rel, 1e-4) << deepest << " m, closed form " << d << " m";
+    occ_test::record(occ_test::current_test(), "combined curve: force at the summed penetrations", worst, 1e-12, "relative");
+    occ_test::record(occ_test::current_test(), "deepest penetration on two springs in series", rel, 1e-4, "relative");
+}
