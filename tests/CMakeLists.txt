@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test program per room: every tests/<room>/*.cpp goes into test_<room>.
-foreach(room parser analysis output solver model fe cli)
+foreach(room parser analysis output solver model fe contact cli)
   file(GLOB room_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*.cpp)
   if(room_sources)
     add_executable(test_${room} ${room_sources})

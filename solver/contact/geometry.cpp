@@ -7,27 +7,32 @@
 // and on the sphere, in the chart d(t) = (d + B t) / |d + B t| (B = [u v], an orthonormal
 // tangent basis), it has the gradient B^T grad g and the Hessian B^T (hess g) B - g I. The
 // latter is positive where the principal radii of curvature of the boundary of K exceed the
-// depth g (always when apart, g < 0). Damped Newton: where it is not positive definite it is
-// shifted (Levenberg) and the step is capped at 0.5 (about 27 deg), then an Armijo backtracking
-// line search.
+// depth g (always when apart, g < 0); where it is not, it is shifted (Levenberg) to 0.01 L
+// (L the size of the pair). Damped Newton: the step is capped at 0.5 (27 deg) and halved until
+// it satisfies Armijo's condition.
 //
-// The line search's first trials are alpha = 1 and alpha = 1/(n - 1) for each degree n > 2:
-// near a flat face of a boxy body the support function grows like |t|^p, p = n/(n-1) < 2, in
-// the tangent coordinates t, and for any even p-homogeneous function Newton's step is exactly
-// (n - 1) times too long (Euler: H t = (p - 1) grad), so alpha = 1/(n - 1) lands on the face
-// direction in one step where plain halving converges only linearly.
+// The minimisation stops at a Newton decrement -grad.s (~ 2 (g - min g)) below 1e-13 |g| +
+// 1e-16 L. At a flat face of a boxy body (n > 2) the support function grows like |t|^p,
+// p = n/(n-1) < 2, in the tangent coordinates t, so its Hessian is unbounded there; frozen
+// below tau_n (evaluate) it stays finite, and tau_n = (1e-14)^((n-1)/n) is the direction
+// error at which the excess h |t|^p of g is ~ 1e-14 h: a frozen Hessian larger than that
+// would make the decrement under-estimate what is left, and a start exactly on a face normal
+// (a principal-axis seed, a warm start from a flat contact) would report convergence at once.
 #include "solver/contact/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace occ::solver::contact {
 
 namespace {
 
-constexpr int kMaxNewton = 50;       // steps of the minimisation (10 are typical, smooth cases 3-6)
-constexpr int kMaxLineSearch = 20;   // trials of one line search
-constexpr double kFloor = 1e-20;     // |a_i d_i| / h below which the Hessian's diagonal is frozen
+constexpr int kMaxNewton = 50;       // Newton steps of one minimisation (ellipsoids take 3-10, boxy bodies 10-50)
+constexpr int kScanSteps = 20;       // Newton steps from each seed of a cold start
+constexpr int kMaxLineSearch = 20;   // halvings of one line search
+constexpr double kTol = 1e-13;       // Newton decrement / |g| at which a minimisation stops
+constexpr double kShift = 1e-2;      // the least curvature (times L) of a shifted Hessian
 
 // h(d); with x, x(d); with H, the Hessian dx/dd (geometry.hpp).
 double evaluate(const Ellipsoid& e, const Vec3& d, Vec3* x_out, Mat3* H) {
@@ -55,7 +60,7 @@ double evaluate(const Ellipsoid& e, const Vec3& d, Vec3* x_out, Mat3* H) {
             for (int i = 0; i < 3; ++i) x[i] = std::copysign(a[i] * r[i] * h / S, d[i]);
         }
         if (H && S > 0) {   // H = q (diag(a_i^2 |a_i d_i|^(q-1) h / S) - x x^T / h)
-            const double floor = kFloor * h;
+            const double floor = std::pow(1e-14, 1 / (1 + q)) * h;   // tau_n h (the file's head)
             Vec3 diag;
             for (int i = 0; i < 3; ++i) {
                 const double w = std::abs(ad[i]);
@@ -70,11 +75,15 @@ double evaluate(const Ellipsoid& e, const Vec3& d, Vec3* x_out, Mat3* H) {
     return h;
 }
 
-// g(d) of the pair and, for the Newton step, its support points (local) and derivatives.
+// g(d) of a pair, its derivatives, and its minimisation from one start.
 struct Pair {
     const Mat3 &Rm, &Rs;
     const Ellipsoid &em, &es;
-    Vec3 D;   // cs - cm
+    Vec3 D;                          // cs - cm
+    double L;                        // the size of g's terms, for round-off
+
+    Pair(const Mat3& Rm_, const Mat3& Rs_, const Ellipsoid& em_, const Ellipsoid& es_, const Vec3& D_)
+        : Rm(Rm_), Rs(Rs_), em(em_), es(es_), D(D_), L(em.semi_axis.maxCoeff() + es.semi_axis.maxCoeff() + D.norm()) {}
 
     double g(const Vec3& d) const { return support(em, Rm.transpose() * d) + support(es, -(Rs.transpose() * d)) - d.dot(D); }
 
@@ -85,6 +94,45 @@ struct Pair {
         grad = Rm * xm - Rs * xs - D;
         hess = Rm * Hm * Rm.transpose() + Rs * Hs * Rs.transpose();
         return hm + hs - d.dot(D);
+    }
+
+    struct Min {
+        double g;
+        Vec3 d, xm, xs;   // the direction, the support points (local)
+    };
+
+    // Damped Newton from the unit direction d (the file's head); stops at g < 0 (apart).
+    Min minimise(Vec3 d, int max_steps) const {
+        Vec3 xm, xs, grad;
+        Mat3 hess;
+        double g = this->g(d, xm, xs, grad, hess);
+        for (int it = 0; it < max_steps && g >= 0; ++it) {
+            const Vec3 u = d.unitOrthogonal(), v = d.cross(u);
+            const Eigen::Vector2d gt(u.dot(grad), v.dot(grad));
+            const double b = u.dot(hess * v);
+            Eigen::Matrix2d Ht;
+            Ht << u.dot(hess * u) - g, b, b, v.dot(hess * v) - g;
+            const double mean = 0.5 * (Ht(0, 0) + Ht(1, 1)), rad = std::hypot(0.5 * (Ht(0, 0) - Ht(1, 1)), Ht(0, 1));
+            if (mean - rad <= 0) Ht.diagonal().array() += rad - mean + kShift * L;
+            Eigen::Vector2d s = -Ht.inverse() * gt;   // 2x2, positive definite: the explicit inverse is fine
+            if (s.norm() > 0.5) s *= 0.5 / s.norm();
+            const double slope = gt.dot(s);   // < 0; -slope is the Newton decrement, ~ 2 (g - min g)
+            if (-slope <= kTol * std::abs(g) + 1e-16 * L) break;
+            const Vec3 step = s[0] * u + s[1] * v;
+            bool accepted = false;
+            double alpha = 1;
+            for (int k = 0; k < kMaxLineSearch; ++k, alpha /= 2) {
+                const Vec3 dt = (d + alpha * step).normalized();
+                if (this->g(dt) <= g + 1e-4 * alpha * slope) {
+                    d = dt;
+                    accepted = true;
+                    break;
+                }
+            }
+            if (!accepted) break;   // at round-off: no trial decreases g
+            g = this->g(d, xm, xs, grad, hess);
+        }
+        return {g, d, xm, xs};
     }
 };
 
@@ -122,65 +170,40 @@ ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, c
 
 ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid& em, const Vec3& cs, const Mat3& Rs,
                                  const Ellipsoid& es, const Vec3& guess) {
-    const Pair pair{Rm, Rs, em, es, cs - cm};
-    const double dist = pair.D.norm();
-    const double L = em.semi_axis.maxCoeff() + es.semi_axis.maxCoeff() + dist;   // the size of g's terms
-    Vec3 d;
+    const Pair pair(Rm, Rs, em, es, cs - cm);
+    Pair::Min best{std::numeric_limits<double>::infinity(), Vec3::UnitX(), Vec3::Zero(), Vec3::Zero()};
     if (guess.squaredNorm() > 0) {
-        d = guess.normalized();
-    } else if (dist > 1e-12 * L) {
-        d = pair.D / dist;
-    } else {   // coincident centres: g is even, start from the principal axis where it is least
-        d = Rm.col(0);
-        for (int i = 0; i < 6; ++i) {
-            const Vec3 a = i < 3 ? Rm.col(i) : Rs.col(i - 3);
-            if (pair.g(a) < pair.g(d)) d = a;
-        }
-    }
-    // Line-search trials: 1, 1/(n-1) per degree n > 2 (largest first), then halving.
-    const int n_lo = std::min(em.degree, es.degree), n_hi = std::max(em.degree, es.degree);
-    double trial[kMaxLineSearch];
-    int k = 0;
-    trial[k++] = 1;
-    if (n_lo > 2) trial[k++] = 1.0 / (n_lo - 1);
-    if (n_hi > n_lo) trial[k++] = 1.0 / (n_hi - 1);
-    if (k == 1) trial[k++] = 0.5;
-    for (; k < kMaxLineSearch; ++k) trial[k] = trial[k - 1] / 2;
-
-    Vec3 xm, xs, grad;
-    Mat3 hess;
-    double g = pair.g(d, xm, xs, grad, hess);
-    for (int it = 0; it < kMaxNewton && g >= 0; ++it) {
-        const Vec3 u = d.unitOrthogonal(), v = d.cross(u);
-        const Eigen::Vector2d gt(u.dot(grad), v.dot(grad));
-        Eigen::Matrix2d Ht;
-        Ht << u.dot(hess * u) - g, u.dot(hess * v), v.dot(hess * u), v.dot(hess * v) - g;
-        Ht(0, 1) = Ht(1, 0) = 0.5 * (Ht(0, 1) + Ht(1, 0));
-        const double mean = 0.5 * (Ht(0, 0) + Ht(1, 1)), rad = std::hypot(0.5 * (Ht(0, 0) - Ht(1, 1)), Ht(0, 1));
-        if (mean - rad <= 0) Ht.diagonal().array() += rad - mean + 1e-3 * (std::abs(mean + rad) + L);
-        Eigen::Vector2d s = -Ht.inverse() * gt;   // 2x2, positive definite: the explicit inverse is fine
-        if (s.norm() > 0.5) s *= 0.5 / s.norm();
-        const double slope = gt.dot(s);   // < 0, -slope the Newton decrement when not shifted or capped
-        if (-slope <= 1e-13 * std::abs(g) + 1e-16 * L) break;
-        const Vec3 step = s[0] * u + s[1] * v;
-        bool accepted = false;
-        for (double alpha : trial) {
-            const Vec3 dt = (d + alpha * step).normalized();
-            if (pair.g(dt) <= g + 1e-4 * alpha * slope) {
-                d = dt;
-                accepted = true;
-                break;
+        best = pair.minimise(guess.normalized(), kMaxNewton);
+    } else {
+        // Cold: g has local minima (deep overlaps; the faces of boxy bodies), so a short search
+        // from each seed: the line of centres, +- the principal axes of both bodies and, for two
+        // boxy bodies, +- the edge-edge directions (the candidate axes of the separating-axis
+        // test for boxes); the least is polished. Apart (g < 0) from any seed: done.
+        const double dist = pair.D.norm();
+        const int seeds = em.degree > 2 && es.degree > 2 ? 31 : 13;
+        for (int i = 0; i < seeds && !(best.g < 0); ++i) {
+            Vec3 d;
+            if (i == 0) {
+                if (!(dist > 1e-12 * pair.L)) continue;
+                d = pair.D / dist;
+            } else if (i <= 12) {
+                d = (i % 2 ? 1.0 : -1.0) * (i <= 6 ? Rm.col((i - 1) / 2) : Rs.col((i - 7) / 2));
+            } else {
+                const Vec3 c = Rm.col((i - 13) / 6).cross(Rs.col((i - 13) / 2 % 3));
+                if (c.norm() < 1e-6) continue;   // parallel axes: their faces are seeds already
+                d = (i % 2 ? 1.0 : -1.0) * c.normalized();
             }
+            const Pair::Min m = pair.minimise(d, kScanSteps);
+            if (m.g < best.g) best = m;
         }
-        if (!accepted) break;   // at round-off: no trial decreases g
-        g = pair.g(d, xm, xs, grad, hess);
+        if (best.g >= 0) best = pair.minimise(best.d, kMaxNewton);
     }
     ContactPoint cp;
-    cp.touching = g > 0;
-    cp.penetration = g;
-    cp.normal = d;
-    cp.point_master = cm + Rm * xm;
-    cp.point_slave = cs + Rs * xs;
+    cp.touching = best.g > 0;
+    cp.penetration = best.g;
+    cp.normal = best.d;
+    cp.point_master = cm + Rm * best.xm;
+    cp.point_slave = cs + Rs * best.xs;
     return cp;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // Multibody contact geometry: super-ellipsoids against bounded planes and against each other.
 // Everything is expressed through the support function h(d) = max_{x in E} d.x of a convex
-// body (Schneider, "Convex Bodies: The Brunn-Minkowski Theory", 1.7): the support function
-// of a super-ellipsoid has a closed form, and the penetration depth of two convex bodies is
-// the minimum over unit directions of the support function of their Minkowski difference.
+// body (Schneider, "Convex Bodies: The Brunn-Minkowski Theory", ch. 1): the support function
+// of a super-ellipsoid has a closed form, and the penetration depth (minimum translational
+// distance, Cameron & Culley 1986) of two convex bodies is the minimum over unit directions
+// of the support function of their Minkowski difference.
 // No function here allocates: they run at every integrator stage.
 #include "solver/model/function.hpp"   // Vec3, Mat3
 
@@ -26,8 +27,8 @@ Vec3 support_point(const Ellipsoid& e, const Vec3& d);
 // Both at once and the Hessian of h, H = dx/dd (symmetric, H d = 0), for the minimisation:
 //   H = q (diag(a_i |x_i| / |a_i d_i|) - x x^T / h),  q = 1 / (n - 1).
 // For n > 2 the diagonal is unbounded where a component d_i -> 0 (the flat face of a boxy
-// body has zero curvature, so its normal-to-point map is infinitely steep); it is evaluated
-// with |a_i d_i| floored at 1e-20 h so that it stays finite.
+// body has zero curvature, so its normal-to-point map is infinitely steep); it is frozen
+// below |a_i d_i| = tau_n h, tau_n = (1e-14)^((n-1)/n) (geometry.cpp says why).
 double support_hessian(const Ellipsoid& e, const Vec3& d, Vec3& x, Mat3& H);
 
 // The result of a pair test. `penetration` > 0: overlapping by that depth along `normal`;
@@ -63,15 +64,20 @@ ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, c
 // and delta = min_{|d| = 1} g(d) is the signed distance of the origin inside K: delta > 0 iff
 // the bodies overlap, and then it is the smallest translation separating them, the minimiser
 // d* the normal (master -> slave); delta < 0 is minus their distance.
-// g is minimised by damped Newton in a tangent chart of the sphere (geometry.cpp), from
-// `guess` when it is non-zero (the previous step's normal), else from (cs - cm) / |cs - cm|,
-// else (coincident centres) from the best principal axis of the two bodies. At most 50 Newton
-// steps; it stops at a Newton decrement of 1e-13 |g| (+ round-off), or as soon as some
+// g is minimised by damped Newton in a tangent chart of the sphere (geometry.cpp). It stops at
+// a Newton decrement of 1e-13 |g| (+ round-off), after at most 50 steps, or as soon as some
 // direction has g < 0 (then the bodies are apart: penetration = that g, whose magnitude is a
-// lower bound of the gap). Converges to ~1e-13 relative in delta when the minimiser is not at
-// a flat face of a boxy body (n > 2, where g is not twice differentiable; see geometry.cpp).
-// A bounded search can still end in a local minimum of g when the start lies in its basin
-// (deep overlap of elongated bodies); the warm start keeps the normal continuous in time.
+// lower bound of the gap). Delta is then converged to ~1e-13 relative when the minimiser is
+// not at a flat face of a boxy body (n > 2, where g is not twice differentiable and the last
+// digits come more slowly; 1e-12 in the tests).
+// - `guess` non-zero (warm start: the previous step's normal): one minimisation from it, which
+//   follows the minimum it starts in, so the normal stays continuous in time; ~0.5 us for
+//   ellipsoids, ~1.5 us for n = 4, 8 (one step's motion away).
+// - `guess` zero (cold): g has local minima (deep overlaps, the faces of boxy bodies), so up to
+//   20 steps from each of 13 seeds (the line of centres, +- the principal axes of both bodies;
+//   31 with the edge-edge directions when both are boxy), then up to 50 from the least:
+//   ~15 us for ellipsoids, 100-300 us for boxy bodies. Keep the normal of a touching pair and
+//   pass it back: cold starts are for first contact.
 // point_master = cm + Rm support_point(em, Rm^T d*), point_slave = cs + Rs support_point(es, -Rs^T d*).
 ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid& em, const Vec3& cs, const Mat3& Rs,
                                  const Ellipsoid& es, const Vec3& guess = Vec3::Zero());
