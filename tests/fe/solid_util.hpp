@@ -38,6 +38,20 @@ inline fe::Material isolin(double E, double nu, double rho) {
 }
 
 // E: the small-strain modulus of A, B, NU (mu0 = 2 (A + B)).
+// The foam of thesis figure B.3's shape (elastic to 5 %, plateau, densification): nominal
+// stress (Pa) against log strain, density 360 (the pelvis flesh's), LOAD_FUNC function 0.
+inline occ::solver::FunctionXY figure_b3_curve() {
+    return {"foam", {-2.0, -1.2, -0.6, -0.05, 0.0}, {-16e6, -1.0e6, -0.2e6, -0.1e6, 0.0}};
+}
+inline fe::Material figure_b3_foam() {
+    fe::Material m;
+    m.name = "/test/foam";
+    m.kind = fe::MaterialKind::Foam;
+    m.density = 360;
+    m.load_function = 0;
+    return m;
+}
+
 inline fe::Material mooney_rivlin(double A, double B, double nu, double rho) {
     fe::Material m;
     m.name = "/test/mooney_rivlin";

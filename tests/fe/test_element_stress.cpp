@@ -37,16 +37,6 @@ using occ_test::solid::Rng;
 using occ_test::solid::mr_principal;
 constexpr double kPi = 3.14159265358979323846;
 
-// Foam curve of thesis figure B.3's shape: nominal stress (Pa) against log strain.
-FunctionXY foam_curve() { return {"foam", {-2.0, -1.2, -0.6, -0.05, 0.0}, {-16e6, -1.0e6, -0.2e6, -0.1e6, 0.0}}; }
-fe::Material foam() {
-    fe::Material m;
-    m.name = "/test/foam";
-    m.kind = fe::MaterialKind::Foam;
-    m.density = 360;
-    m.load_function = 0;
-    return m;
-}
 fe::Material isopla(double E, double nu, double rho, double yield) {
     fe::Material m = isolin(E, nu, rho);
     m.name = "/test/isopla";
@@ -202,9 +192,9 @@ TEST_P(ElementStressFrame, StretchedThenRotatedBlockGivesTheRotatedTensor) {
     std::vector<std::int32_t> conn = f == Formulation::Tetra4 ? fe::hexa_to_tetra(m.hexa, m.x) : m.hexa;
     if (f == Formulation::Tetra4) conn.resize(4);
     const double A = 0.4e6, B = 0.1e6, nu = 0.48;
-    const std::vector<FunctionXY> functions = {foam_curve()};
+    const std::vector<FunctionXY> functions = {occ_test::solid::figure_b3_curve()};
     const fe::Material mat = kind == fe::MaterialKind::MooneyRivlin ? mooney_rivlin(A, B, nu, 1000)
-                             : kind == fe::MaterialKind::Foam       ? foam()
+                             : kind == fe::MaterialKind::Foam       ? occ_test::solid::figure_b3_foam()
                                                                     : isolin(1e7, 0.3, 1000);
     const double l1 = kind == fe::MaterialKind::Foam ? 0.6 : 1.25, l2 = kind == fe::MaterialKind::Foam ? 0.97 : 0.92;
     fe::FeModel model = fe::single_block_model(m.x, conn, f, mat, solid_property(f), functions);

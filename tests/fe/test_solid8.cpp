@@ -1023,64 +1023,9 @@ TEST(Solid8, FreeBlockWithRandomVelocitiesIsStableAtReductionFactor09) {
     occ_test::record(occ_test::current_test(), "largest energy growth at 0.9 dt_stable", worst, 2.0, "ratio");
 }
 
-// A FOAM block (8 x 8 x 8 one-point hexahedra, the curve of thesis figure B.3) squeezed
-// between a fixed base and a plate moving at 1 m/s to 5 % (the curve's linear part, E0 = 2 MPa,
-// no Poisson coupling), at the default REDUCTION_FACTOR 0.9. The layers the compression wave
-// has not reached are at rest: their stretch is the identity up to rounding, whose eigen
-// decomposition gave NaN before (MaterialEigen.ClosedFormAgainstEigen). Energy balance: the
-// work through the plate = internal + kinetic + hourglass energy within 1 % of the work (the
-// staggered kinetic energy and the prescribed work's trapezoid, both O(omega dt) per wave
-// reflection: 0.66 % measured).
-TEST(Solid8, FoamBlockSqueezedBetweenPlatesStaysFiniteAndBalanced) {
-    const std::vector<FunctionXY> curve = {{"foam", {-2.0, -1.2, -0.6, -0.05, 0.0}, {-16e6, -1.0e6, -0.2e6, -0.1e6, 0.0}}};
-    fe::Material foam;
-    foam.name = "/test/foam";
-    foam.kind = fe::MaterialKind::Foam;
-    foam.density = 360;
-    foam.load_function = 0;
-    const double L = 0.08, v = 1.0;
-    fe::BoxMesh b = fe::box_mesh(8, 8, 8, {L, L, L});
-    fe::FeModel model = fe::single_block_model(b.x, b.hexa, fe::Formulation::Solid8Reduced, foam, solid_property(false));
-    fe::compute_lumped_mass(model, curve);
-    fe::FeState st;
-    fe::init(model, curve, st);
-    for (int i = 0; i < model.node_count(); ++i) {
-        const double z = model.x0[3 * static_cast<std::size_t>(i) + 2];
-        if (z > 1e-12 && z < L - 1e-12) continue;
-        st.prescribed[static_cast<std::size_t>(i)] = 1;
-        st.v[3 * static_cast<std::size_t>(i) + 2] = z > L / 2 ? -v : 0.0;
-    }
-    const double t_end = 0.05 * L / v;
-    double t = 0, worst = 0, work = 0;
-    while (t < t_end && !st.failed) {
-        const double dt = std::min(0.9 * st.dt_stable, t_end - t);
-        fe::step(model, curve, st, dt);
-        t += dt;
-        const fe::FeEnergies e = fe::energies(model, st);
-        work = std::max(work, std::abs(e.work_prescribed));
-        worst = std::max(worst, std::abs(e.balance_error()));
-    }
-    ASSERT_FALSE(st.failed) << st.failure;
-    ASSERT_GT(work, 0.5);   // ~ E0 eps^2 / 2 x volume = 1.3 J
-    occ_test::record(occ_test::current_test(), "energy balance defect / work through the plate", worst / work, 0.01,
-                     "relative");
-    EXPECT_LT(worst / work, 0.01);
-}
-
 namespace {
 
-// The foam curve of thesis figure B.3 (elastic to 5 %, plateau, densification).
-const std::vector<FunctionXY> kFoamCurve = {
-    {"foam", {-2.0, -1.2, -0.6, -0.05, 0.0}, {-16e6, -1.0e6, -0.2e6, -0.1e6, 0.0}}};
-
-fe::Material figure_b3_foam() {
-    fe::Material foam;
-    foam.name = "/test/foam";
-    foam.kind = fe::MaterialKind::Foam;
-    foam.density = 360;
-    foam.load_function = 0;
-    return foam;
-}
+const std::vector<FunctionXY> kFoamCurve = {occ_test::solid::figure_b3_curve()};
 
 // A block of foam between a fixed base (z = 0) and a plate (z = L) moving down at v; both
 // plates hold their nodes (bonded). The mesh is n_lat x n_lat x n_z elements.
@@ -1090,7 +1035,7 @@ struct FoamCrush {
     double L = 0.08, v = 0;
     FoamCrush(fe::Formulation f, int n_lat, int n_z, double speed, const fe::Property& p) : v(speed) {
         fe::BoxMesh b = fe::box_mesh(n_lat, n_lat, n_z, {L, L, L});
-        model = fe::single_block_model(b.x, connectivity(b, f), f, figure_b3_foam(), p, kFoamCurve);
+        model = fe::single_block_model(b.x, connectivity(b, f), f, occ_test::solid::figure_b3_foam(), p, kFoamCurve);
         fe::init(model, kFoamCurve, st);
         for (int i = 0; i < model.node_count(); ++i) {
             const double z = model.x0[3 * static_cast<std::size_t>(i) + 2];
@@ -1132,6 +1077,26 @@ double uniaxial_strain_energy(const FunctionXY& s, double lam) {
 }
 
 }  // namespace
+
+// A FOAM block (8 x 8 x 8 one-point hexahedra, the curve of thesis figure B.3) squeezed
+// between a fixed base and a plate moving at 1 m/s to 5 % (the curve's linear part, E0 = 2 MPa,
+// no Poisson coupling), at the default REDUCTION_FACTOR 0.9. The layers the compression wave
+// has not reached are at rest: their stretch is the identity up to rounding, whose eigen
+// decomposition gave NaN before (MaterialEigen.ClosedFormAgainstEigen). Energy balance: the
+// work through the plate = internal + kinetic + hourglass energy within 1 % of the work (the
+// staggered kinetic energy and the prescribed work's trapezoid, both O(omega dt) per wave
+// reflection: 0.66 % measured).
+TEST(Solid8, FoamBlockSqueezedBetweenPlatesStaysFiniteAndBalanced) {
+    FoamCrush rig(fe::Formulation::Solid8Reduced, 8, 8, 1.0, solid_property(false));
+    double work = 0;
+    const double balance = rig.crush(0.05, &work);
+    ASSERT_FALSE(rig.st.failed) << rig.st.failure;
+    ASSERT_GT(work, 0.5);   // ~ E0 eps^2 / 2 x volume = 1.3 J
+    occ_test::record(occ_test::current_test(), "energy balance defect / work through the plate", balance, 0.01,
+                     "relative");
+    EXPECT_LT(balance, 0.01);
+}
+
 
 // A column of foam (1 x 1 x 8 elements, every formulation, the figure B.3 curve) crushed
 // between plates to 90 % at 2, 6.7 (the LGI) and 10 m/s. The plate drives a compaction front
