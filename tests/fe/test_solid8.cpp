@@ -1085,7 +1085,7 @@ double uniaxial_strain_energy(const FunctionXY& s, double lam) {
 // decomposition gave NaN before (MaterialEigen.ClosedFormAgainstEigen). Energy balance: the
 // work through the plate = internal + kinetic + hourglass energy within 1 % of the work (the
 // staggered kinetic energy and the prescribed work's trapezoid, both O(omega dt) per wave
-// reflection: 0.66 % measured).
+// reflection: 0.54 % measured, 0.66 % before the bulk viscosity).
 TEST(Solid8, FoamBlockSqueezedBetweenPlatesStaysFiniteAndBalanced) {
     FoamCrush rig(fe::Formulation::Solid8Reduced, 8, 8, 1.0, solid_property(false));
     double work = 0;
