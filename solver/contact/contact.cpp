@@ -97,6 +97,9 @@ void apply_contact_loads(const Model& model, mb::MbState& st, ContactState& cs) 
             const ContactPoint& cp = out.point;
             if (cs.commit_now) {
                 if (!cp.touching) cs.history[i] = mb::CharHistory{};   // apart: the next contact loads afresh
+                // Apart, the normal is a direction that separates the pair: the next test exits at
+                // once from it (no cold start every stage), and at first contact, which begins
+                // shallow, it is close to the contact normal.
                 cs.guess[i] = cp.normal;
             }
             if (!cp.touching) continue;
@@ -168,7 +171,6 @@ void init_contacts(const Model& model, mb::MbState& st, mb::RestraintState& rs, 
     cs.out.assign(np, PairValue{});
     cs.history.assign(np, mb::CharHistory{});
     cs.guess.assign(np, Vec3::Zero());
-    cs.keep_loads = model.control.method == IntegrationMethod::Euler;
     for (auto* v : {&cs.load_force, &cs.load_torque, &cs.first_force, &cs.first_torque}) v->assign(nb, Vec3::Zero());
     if (np == 0) return;
     st.hook = contact_hook;

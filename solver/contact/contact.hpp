@@ -48,7 +48,7 @@ struct ContactState {
     std::vector<int> first;
     std::vector<PairValue> out;                  // last evaluation
     std::vector<mb::CharHistory> history;        // committed at the states
-    std::vector<Vec3> guess;                     // last normal (warm start of ellipsoid pairs)
+    std::vector<Vec3> guess;                     // last normal, or separating direction when apart (warm start)
     // ---- integrated over the run ----
     double work = 0;                             // of the contact forces on the bodies
     // ---- step bookkeeping (as mb::RestraintState's) ----
@@ -57,9 +57,8 @@ struct ContactState {
     bool commit_now = false;
     std::array<double, 4> stage_power{};
     double last_power = 0;
-    bool keep_loads = false;                     // Euler: the first evaluation's loads are held over the step
     std::vector<Vec3> load_force, load_torque;   // per body, this evaluation (about the centre of gravity)
-    std::vector<Vec3> first_force, first_torque;
+    std::vector<Vec3> first_force, first_torque;   // Euler: the first evaluation's, held over the step
 };
 
 // After mb::init_restraints: sizes the state and, when the model has contacts, installs the

@@ -627,12 +627,13 @@ private:
         if (ix_.str(r, "CONTACT_MODEL") == "STRESS")
             ix_.fail(r, "CONTACT_MODEL", "STRESS (a stress against penetration, times the contact area) is not built yet: "
                                          "give the force against penetration (CONTACT_MODEL=\"FORCE\")");
-        if (r.find("LENGTH_0")) warn(r, "LENGTH_0", "is not used by a contact (the penetration starts at zero)");
         const Record* lf = ix_.ref(r, "LOAD_FUNC");
         const FunctionXY& L = m_.functions[static_cast<size_t>(function_index_.at(lf))];
         // Contact pushes the surfaces apart: a force that falls with deeper penetration would
         // let them sink through each other, and a force at zero penetration would act at a distance.
-        const int i = first_descent(L, false);
+        int i = -1;   // the first fall at positive penetration (a contact never sees negative)
+        for (size_t k = 1; k < L.x.size() && i < 0; ++k)
+            if (L.x[k] > 0 && L.y[k] < L.y[k - 1]) i = static_cast<int>(k);
         if (i >= 0)
             ix_.fail(r, "LOAD_FUNC", "a contact force must not fall as the penetration grows: FUNCTION.XY \"" + lf->name() +
                                          "\" decreases from " + function_row(*lf, static_cast<size_t>(i - 1)) + " to " +
@@ -735,11 +736,18 @@ private:
                     ix_.fail(r, "SLAVE_SURFACE", "\"" + M.name + "\" and \"" + S.name +
                                                      "\" are both planes: no penetration is defined between two planes "
                                                      "(give one side an ellipsoid)");
-                if (mi == si || (M.body == S.body)) {
-                    warn(r, "SLAVE_SURFACE", "surfaces \"" + M.name + "\" and \"" + S.name +
-                                                 "\" are on the same body: they never move against each other, the pair is left out");
+                if (mi == si || M.body == S.body) {
+                    const std::string why = mi == si ? "\"" + M.name + "\" is on both sides"
+                                            : M.body < 0 ? "\"" + M.name + "\" and \"" + S.name + "\" are both fixed in the reference space"
+                                                         : "\"" + M.name + "\" and \"" + S.name + "\" are on the same body";
+                    warn(r, "SLAVE_SURFACE", why + ": they never move against each other, the pair is left out");
                     continue;
                 }
+                // a group on both sides (or overlapping groups) lists a pair twice: once is the contact
+                const bool seen = std::any_of(C.pairs.begin(), C.pairs.end(), [&](const ContactPair& q) {
+                    return (q.master == mi && q.slave == si) || (q.master == si && q.slave == mi);
+                });
+                if (seen) continue;
                 ContactPair p;
                 p.master = mi;
                 p.slave = si;
@@ -779,13 +787,15 @@ private:
                                                 (c->hysteresis != Hysteresis::None ? "a HYS_MODEL" : "damping") +
                                                 " (damp the contact itself with its DAMP_COEF)");
             const FunctionXY& L = c->load[0];
+            if (L.x.size() < 2)
+                ix_.fail(r, "CONTACT_TYPE", "COMBINED needs contact forces that rise with the penetration: \"" + c->name +
+                                                "\" has a one-row LOAD_FUNC");
             for (size_t i = 0; i < L.x.size(); ++i) {
-                if (L.x[i] < 0) continue;
-                if (i > 0 && L.x[i - 1] >= 0 && !(L.y[i] > L.y[i - 1]))
+                if (i > 0 && L.x[i] > 0 && !(L.y[i] > L.y[i - 1]))
                     ix_.fail(r, "CONTACT_TYPE", "COMBINED needs contact forces that rise strictly with the penetration (each "
                                                 "surface's share of it follows from the force): \"" + c->name + "\" is flat or falls "
                                                 "at penetration " + fmt(L.x[i]));
-                forces.push_back(L.y[i]);
+                if (L.x[i] >= 0) forces.push_back(L.y[i]);
             }
         }
         std::sort(forces.begin(), forces.end());

@@ -1186,3 +1186,61 @@ TEST(Solid8, FullyIntegratedFoamIsStableInDeepHomogeneousCrush) {
     occ_test::record(occ_test::current_test(), "negative stiffness modes at 80 % and 84 % crush (lowest omega^2 " +
                      std::to_string(lowest) + " 1/s^2)", negative, 0, "modes");
 }
+
+// The bulk viscosity against its closed form (solid8.cpp bulk_pressure, bounded_step). A cube
+// of side L (ISOLIN, NU = 0: no lateral stress) whose top moves down at v, all nodes
+// prescribed, so the motion is exactly uniaxial: height h(t) = L - v t, tr D = -v / h, the
+// Courant length l = V / A_max = h, rho = rho0 L / h, c^2 = E / rho0. Its heat rate is
+//   q |tr D| V = rho0 L (C_quad h |tr D| + C_lin c) |tr D|^2 L^2 h,
+// integrated here by Simpson's rule. The kernels take the rate and the density at the step's
+// middle and l at its end (the Courant length of the new geometry, as the step bound), a shift
+// of v dt / 2 in l: relative v dt / (2 h) = 2.6e-5 per power of l, so up to 8e-5 (measured
+// 4.7e-5, first order in dt; tolerance 1e-4). The heat is the internal
+// energy with the viscosity on minus the same run with it off (the stored stress is the same).
+// Pulled apart, the block makes no heat, bit for bit. The step: the viscosity's ratio
+// r = rho0 l (C_quad l |tr D| + C_lin c) / (E dt_e) against dt_e, the undamped bound, gives
+// dt = dt_e (sqrt(1 + r^2) - r) (LS-DYNA's l / (Q + sqrt(Q^2 + c^2)) for this element), to 1e-12.
+TEST(Solid8, BulkViscosityHeatsAndDampsAsItsClosedForm) {
+    const double L = 0.1, E = 1e6, rho0 = 1000, v = 5.0, T = 2e-3;   // to 10 % compression
+    const int n = 2000;
+    const double dt = T / n, c = std::sqrt(E / rho0);
+    double worst_heat = 0, worst_step = 0;
+    for (fe::Formulation f : {fe::Formulation::Solid8Reduced, fe::Formulation::Solid8Full}) {
+        fe::BoxMesh b = fe::box_mesh(1, 1, 1, {L, L, L});
+        auto run = [&](double speed, bool viscous, double* dt_ratio_check) {
+            fe::Property p = solid_property(f == fe::Formulation::Solid8Full);
+            if (!viscous) p.bulk_quadratic = p.bulk_linear = 0;
+            FeRun r(fe::single_block_model(b.x, b.hexa, f, isolin(E, 0.0, rho0), p));
+            for (int i = 0; i < r.model.node_count(); ++i) {
+                r.st.prescribed[static_cast<std::size_t>(i)] = 1;
+                r.st.v[3 * static_cast<std::size_t>(i) + 2] = r.model.x0[3 * static_cast<std::size_t>(i) + 2] > L / 2 ? -speed : 0.0;
+            }
+            for (int s = 0; s < n; ++s) r.step(dt);
+            EXPECT_FALSE(r.st.failed) << r.st.failure;
+            if (dt_ratio_check) *dt_ratio_check = r.st.dt_stable;
+            return fe::energies(r.model, r.st).internal;
+        };
+        double dt_on = 0, dt_off = 0;
+        const double heat = run(v, true, &dt_on) - run(v, false, &dt_off);
+        double expect = 0;
+        const int m = 20000;
+        for (int k = 0; k <= m; ++k) {
+            const double t = T * k / m, h = L - v * t, tr = v / h;
+            const double w = (k == 0 || k == m) ? 1 : (k % 2 ? 4 : 2);
+            expect += w * rho0 * L * (1.5 * h * tr + 0.06 * c) * tr * tr * L * L * h;
+        }
+        expect *= T / m / 3;
+        const double rel = std::abs(heat - expect) / expect;
+        EXPECT_LT(rel, 1e-4) << name_of(f) << ": heat " << heat << " J, closed form " << expect << " J";
+        worst_heat = std::max(worst_heat, rel);
+        EXPECT_EQ(run(-v, true, nullptr), run(-v, false, nullptr)) << name_of(f) << ": heat in expansion";
+        // the last step's rates: l = h(T), |tr D| = v / h at the step's midpoint
+        const double h1 = L - v * T, hm = L - v * (T - dt / 2), ntr = v / hm;
+        const double r = rho0 * h1 * (1.5 * h1 * ntr + 0.06 * c) / (E * dt_off);
+        const double ratio = dt_on / dt_off, ratio_expect = std::sqrt(1 + r * r) - r;
+        EXPECT_NEAR(ratio, ratio_expect, 1e-12) << name_of(f);
+        worst_step = std::max(worst_step, std::abs(ratio - ratio_expect));
+    }
+    occ_test::record(occ_test::current_test(), "bulk viscosity heat vs closed form", worst_heat, 1e-4, "relative");
+    occ_test::record(occ_test::current_test(), "damped step ratio vs sqrt(1 + r^2) - r", worst_step, 1e-12, "absolute");
+}

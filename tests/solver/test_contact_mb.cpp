@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "solver/contact/contact.hpp"
@@ -88,10 +90,12 @@ std::string characteristic(double k, double k_unload) {
 // (energy, gravity acting throughout): the deepest penetration d solves k d^2 / 2 = m g (h0 + d);
 // elastic, the ball comes back to h0. With HYS_MODEL 2 (unloading slope k_u = 4 k) the force drops
 // along k_u from (d, k d): it separates at d_s = d - k d / k_u having got back (k d)^2 / (2 k_u) -
-// m g (d - d_s), and rises to that over m g, less d_s, above touching. Tolerance 2e-3: RK4 at
+// m g (d - d_s), and rises to that over m g, less d_s, above touching. Tolerance 1e-4: RK4 at
 // omega dt = 0.006 is exact to 1e-9 inside the contact; what is left is the kink of the force at
 // touching and separation, which a step straddles (an energy error at most of order
-// k (v dt)^2 / 2 = 4e-5 J against 1 J per crossing; measured 7e-7 relative).
+// k (v dt)^2 / 2 = 4e-5 J against 1 J per crossing, two crossings; measured 7e-7 relative).
+// The deepest sample misses the deepest point by at most a dt^2 / 2 = 3e-7 m (a = k d / m):
+// 2e-5 of d, tolerance 1e-4.
 TEST(ContactMb, BallDroppedOnAPlaneReboundsToTheHeightItsHysteresisLeaves) {
     const double r = 0.05, h0 = 0.1, k = 1e5, m = 1, dt = 2e-5;
     double worst = 0;
@@ -115,12 +119,12 @@ TEST(ContactMb, BallDroppedOnAPlaneReboundsToTheHeightItsHysteresisLeaves) {
             z_prev = z;
         }
         ASSERT_TRUE(bounced);
-        EXPECT_NEAR(deepest, d, 1e-3 * d) << "k_u " << ku;
+        EXPECT_NEAR(deepest, d, 1e-4 * d) << "k_u " << ku;
         const double rel = std::abs(peak - expect) / expect;
-        EXPECT_LT(rel, 2e-3) << "k_u " << ku << ": rebound " << peak << " m, closed form " << expect << " m";
+        EXPECT_LT(rel, 1e-4) << "k_u " << ku << ": rebound " << peak << " m, closed form " << expect << " m";
         worst = std::max(worst, rel);
     }
-    occ_test::record(occ_test::current_test(), "rebound height vs closed form (elastic and HYS_MODEL 2)", worst, 2e-3,
+    occ_test::record(occ_test::current_test(), "rebound height vs closed form (elastic and HYS_MODEL 2)", worst, 1e-4,
                      "relative");
 }
 
@@ -169,8 +173,9 @@ TEST(ContactMb, BallOnATiltedPlaneSlidesOrRollsAsCoulombSays) {
 // characteristic 1e5 N/m. Every stage's forces are equal, opposite and act at one point, so the
 // total momentum and the angular momentum about the origin stay what they were to round-off
 // (1e-12 and 1e-10 of their size: a few ulp per step over 20 000 steps; a force pair off one
-// line would change the angular momentum by its couple, of order 1e-3 here); the kinetic energy after they separate is the one before, to the kink
-// error of the touching and separating steps (k (v dt)^2 / 2 = 2e-5 of it, measured below).
+// line would change the angular momentum by its couple, of order 1e-3 here); the kinetic
+// energy after they separate is the one before, to the kink error of the touching and
+// separating steps (k (v dt)^2 / 2 = 2e-5 of it per crossing: tolerance 5e-5).
 TEST(ContactMb, TwoEllipsoidsCollidingKeepMomentumAngularMomentumAndEnergy) {
     const double dt = 1e-5;
     std::string d = head(0.2, dt);
@@ -216,11 +221,11 @@ TEST(ContactMb, TwoEllipsoidsCollidingKeepMomentumAngularMomentumAndEnergy) {
     EXPECT_LT(dP, 1e-12);
     EXPECT_LT(dL, 1e-10);
     const double dT = std::abs(T - T0) / T0;
-    EXPECT_LT(dT, 2e-4) << "kinetic energy " << T << " J after, " << T0 << " J before";
-    EXPECT_LT(std::abs(contact::contact_energy(s.cs)) / T0, 2e-4) << "the contact gave back what it took";
+    EXPECT_LT(dT, 5e-5) << "kinetic energy " << T << " J after, " << T0 << " J before";
+    EXPECT_LT(std::abs(contact::contact_energy(s.cs)) / T0, 5e-5) << "the contact gave back what it took";
     occ_test::record(occ_test::current_test(), "momentum change (relative)", dP, 1e-12, "relative");
     occ_test::record(occ_test::current_test(), "angular momentum change (relative)", dL, 1e-10, "relative");
-    occ_test::record(occ_test::current_test(), "kinetic energy after separation vs before", dT, 2e-4, "relative");
+    occ_test::record(occ_test::current_test(), "kinetic energy after separation vs before", dT, 5e-5, "relative");
 }
 
 // CONTACT_TYPE=COMBINED: the floor's and the ball's characteristics in series. Reference: for
@@ -266,4 +271,63 @@ TEST(ContactMb, CombinedCharacteristicsActInSeries) {
     EXPECT_LT(rel, 1e-4) << deepest << " m, closed form " << d << " m";
     occ_test::record(occ_test::current_test(), "combined curve: force at the summed penetrations", worst, 1e-12, "relative");
     occ_test::record(occ_test::current_test(), "deepest penetration on two springs in series", rel, 1e-4, "relative");
+}
+
+// The contact energy in the energy balance, with both integrators: the ball-drop example deck
+// run through simulate(). /energy/contact is internal, so external_work stays zero, and
+// kinetic + potential + contact = the start's (balance_error): RK4 to round-off of its
+// quadrature (measured 1e-10 J of 1.47 J; tolerance 1e-8 J), EULER to its own first-order
+// error (the contact's stiffness at omega dt = 0.006 over the bounces: measured 1.4e-4 J;
+// tolerance 1e-3 of the energy). After the bounces the contact energy holds what the
+// hysteresis kept: between 0 and the drop's 1.47 J.
+TEST(ContactMb, BallDropDeckBalancesItsEnergyWithBothIntegrators) {
+    for (const char* method : {"RUNGE_KUTTA", "EULER"}) {
+        std::ifstream in(std::string(OCC_TEST_DATA) + "/../decks/examples/ball_drop.xml");
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        ASSERT_FALSE(text.empty());
+        const std::string rk = "INT_MTH=\"RUNGE_KUTTA\"";
+        text.replace(text.find(rk), rk.size(), std::string("INT_MTH=\"") + method + "\"");
+        occ::parser::Deck deck = occ::parser::read_deck_text(text, "ball_drop.xml");
+        occ::parser::DeckIndex ix(deck);
+        const auto r = occ::solver::testing::run(compile(ix), std::string("ball_drop_") + method);
+        ASSERT_TRUE(r.result.completed) << r.result.message;
+        const std::vector<double> bal = r.file.read_doubles("/energy/balance_error");
+        const std::vector<double> ext = r.file.read_doubles("/energy/external_work");
+        const std::vector<double> con = r.file.read_doubles("/energy/contact");
+        const std::vector<double> tot = r.file.read_doubles("/energy/total");
+        const double worst = occ::solver::testing::max_abs(bal);
+        const bool rk4 = method[0] == 'R';
+        EXPECT_LT(worst, rk4 ? 1e-8 : 1e-3 * tot.front()) << method;
+        EXPECT_LT(occ::solver::testing::max_abs(ext), 1e-12) << method << ": contact work leaked into external work";
+        EXPECT_GT(con.back(), 0.5) << method << ": the hysteresis kept nothing";
+        EXPECT_LT(con.back(), tot.front()) << method;
+        occ_test::record(occ_test::current_test() + "." + method, "energy balance error (J)", worst, rk4 ? 1e-8 : 1e-3 * tot.front(), "J");
+    }
+}
+
+// A GROUP_MB on both sides (self contact among a dummy's segments, say) lists each pair of
+// surfaces once: the pair (A, B) and (B, A) would push twice, and OUTPUT_CONTACT's resultant
+// on the slaves would sum +F and -F to zero. Surfaces on the same body are left out (warned).
+TEST(ContactMb, AGroupOnBothSidesMakesEachPairOnce) {
+    std::string d = head(0.01, 1e-5);
+    d += occ::solver::testing::linear("ell_load", 1e5);
+    d += "  <CHARACTERISTIC.CONTACT NAME=\"ell_chr\" LOAD_FUNC=\"ell_load\"/>\n  <SYSTEM.MODEL NAME=\"S\">\n";
+    for (const char* b : {"A", "B", "C"})
+        d += std::string("    <BODY.RIGID NAME=\"") + b + "\" MASS=\"1\" INERTIA=\"0.002 0.002 0.002 0 0 0\"/>\n" +
+             "    <JOINT.FREE NAME=\"J" + b + "\"><CRDSYS_OBJECT_2.MB BODY=\"" + b + "\"/></JOINT.FREE>\n" +
+             "    <SURFACE.ELLIPSOID NAME=\"E" + b + "\" SEMI_AXIS=\"0.1 0.06 0.05\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"" + b +
+             "\"/></SURFACE.ELLIPSOID>\n";
+    d += "    <SURFACE.ELLIPSOID NAME=\"EA2\" SEMI_AXIS=\"0.05 0.05 0.05\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"A\"/></SURFACE.ELLIPSOID>\n";
+    d += "    <GROUP_MB NAME=\"All\" SURFACE_LIST=\"EA EB EC EA2\"/>\n  </SYSTEM.MODEL>\n";
+    d += "  <CONTACT.MB_MB NAME=\"Self\" MASTER_SURFACE=\"/S/All\" SLAVE_SURFACE=\"/S/All\"/>\n";
+    const Model m = model_of(d, "group_self");
+    ASSERT_EQ(m.contacts.size(), 1u);
+    // pairs among A (EA, EA2), B, C on different bodies: EA-EB EA-EC EB-EC EB-EA2 EC-EA2
+    EXPECT_EQ(m.contacts[0].pairs.size(), 5u);
+    for (size_t i = 0; i < m.contacts[0].pairs.size(); ++i)
+        for (size_t j = 0; j < i; ++j) {
+            const ContactPair &p = m.contacts[0].pairs[i], &q = m.contacts[0].pairs[j];
+            EXPECT_FALSE((p.master == q.master && p.slave == q.slave) || (p.master == q.slave && p.slave == q.master));
+        }
+    EXPECT_FALSE(m.warnings.empty()) << "EA and EA2 share a body: warned";
 }
