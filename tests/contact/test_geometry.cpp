@@ -540,3 +540,50 @@ TEST(ContactEllipsoids, BoxyFaces) {
 }
 
 }  // namespace
+
+// A point inside an ellipsoid (an FE node against a multibody surface): its depth is its
+// distance to the surface. Reference: a sphere, r - |p - c| exactly; rotated ellipsoids of
+// degree 2 and 4, the distance to a dense surface sampling (the sampling's nearest point is an
+// upper bound within the lattice spacing of the true nearest point). Points outside give a
+// negative depth.
+TEST(ContactPoint, DepthInsideIsTheDistanceToTheSurface) {
+    std::mt19937 rng(7);
+    const ct::Ellipsoid sphere{Vec3(0.1, 0.1, 0.1), 2};
+    double worst_sphere = 0, worst = 0;
+    for (int k = 0; k < 50; ++k) {
+        const Vec3 c = 0.1 * random_unit(rng), p = c + 0.09 * (k + 1) / 51.0 * random_unit(rng);
+        const ct::ContactPoint cp = ct::point_in_ellipsoid(c, random_rotation(rng), sphere, p);
+        ASSERT_TRUE(cp.touching);
+        worst_sphere = std::max(worst_sphere, std::abs(cp.penetration - (0.1 - (p - c).norm())));
+        EXPECT_LT((cp.point_slave - p).norm(), 1e-15);
+        EXPECT_NEAR((cp.point_master - cp.point_slave).norm(), cp.penetration, 1e-12);
+    }
+    EXPECT_LT(worst_sphere, 1e-13);
+    for (int degree : {2, 4}) {
+        const ct::Ellipsoid e{Vec3(0.12, 0.07, 0.05), degree};
+        const int N = 200000;
+        std::vector<Vec3> surface(N);
+        for (int i = 0; i < N; ++i) {   // the surface point in direction u of the lattice
+            const Vec3 u = fibonacci(i, N);
+            surface[static_cast<size_t>(i)] = u / std::pow(implicit(e, u), 1.0 / degree);
+        }
+        for (int k = 0; k < 20; ++k) {
+            const Mat3 R = random_rotation(rng);
+            const Vec3 local = 0.6 * Vec3(0.12, 0.07, 0.05).cwiseProduct(random_unit(rng)) * (k + 1) / 21.0;
+            const Vec3 p = R * local;
+            const ct::ContactPoint cp = ct::point_in_ellipsoid(Vec3::Zero(), R, e, p);
+            ASSERT_TRUE(cp.touching) << "degree " << degree;
+            double best = 1e30;
+            for (const Vec3& x : surface) best = std::min(best, (x - local).norm());
+            // the lattice's spacing on a surface of area < 4 pi 0.12^2: sqrt(4 pi 0.0144 / N) = 9.5e-4 m
+            EXPECT_LE(cp.penetration, best + 1e-12) << "degree " << degree;
+            EXPECT_GT(cp.penetration, best - 1e-3) << "degree " << degree;
+            worst = std::max(worst, best - cp.penetration);
+        }
+    }
+    const ct::ContactPoint out = ct::point_in_ellipsoid(Vec3::Zero(), Mat3::Identity(), sphere, Vec3(0.2, 0, 0));
+    EXPECT_FALSE(out.touching);
+    EXPECT_LE(out.penetration, 0.0);
+    occ_test::record(occ_test::current_test(), "point in a sphere: depth vs r - |p - c|", worst_sphere, 1e-13, "m");
+    occ_test::record(occ_test::current_test(), "point in ellipsoids: sampled nearest distance - depth (>= 0)", worst, 1e-3, "m");
+}
