@@ -170,7 +170,21 @@ ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, c
 
 ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid& em, const Vec3& cs, const Mat3& Rs,
                                  const Ellipsoid& es, const Vec3& guess) {
-    const Pair pair(Rm, Rs, em, es, cs - cm);
+    // Bounding spheres first: a super-ellipsoid lies inside its box [-a, a], within |a| of its
+    // centre. Farther apart than the two radii, they are apart by at least the difference
+    // (a lower bound of the gap, as the header promises), and no Newton step is needed.
+    const Vec3 dc = cs - cm;
+    const double reach = em.semi_axis.norm() + es.semi_axis.norm(), dist2 = dc.squaredNorm();
+    if (dist2 > reach * reach) {
+        ContactPoint apart;
+        const double dist = std::sqrt(dist2);
+        apart.penetration = reach - dist;
+        apart.normal = dc / dist;
+        apart.point_master = cm + em.semi_axis.norm() * apart.normal;
+        apart.point_slave = cs - es.semi_axis.norm() * apart.normal;
+        return apart;
+    }
+    const Pair pair(Rm, Rs, em, es, dc);
     Pair::Min best{std::numeric_limits<double>::infinity(), Vec3::UnitX(), Vec3::Zero(), Vec3::Zero()};
     if (guess.squaredNorm() > 0) {
         best = pair.minimise(guess.normalized(), kMaxNewton);
