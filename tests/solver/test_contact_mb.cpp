@@ -331,3 +331,21 @@ TEST(ContactMb, AGroupOnBothSidesMakesEachPairOnce) {
         }
     EXPECT_FALSE(m.warnings.empty()) << "EA and EA2 share a body: warned";
 }
+
+// FRIC_FUNC: a friction coefficient that grows with the sliding speed, mu(v) = 0.1 + 0.1 v / (1
+// m/s), on the tilted plane of the test above (a ball that cannot turn). The slider obeys
+// dv/dt = A - B v with A = g (sin a - 0.1 cos a), B = 0.1 g cos a: x(T) = A / B (T - (1 -
+// exp(-B T)) / B). Tolerance 2e-3 as there (the regularisation's start-up).
+TEST(ContactMb, FrictionFunctionOfTheSlidingSpeed) {
+    const double r = 0.05, k = 1e6, a = 30 * kPi / 180, T = 0.3, dt = 2e-5;
+    const double gx = kG * std::sin(a), gz = -kG * std::cos(a), d0 = -gz / k;
+    std::string d = ball_deck(T, dt, r - d0, characteristic(k, 0), gx, gz, "FRIC_FUNC=\"mu_fun\"", 1e6);
+    d = occ::solver::testing::function("mu_fun", "0 0.1\n 1 0.2\n") + d;
+    ContactStepper s(model_of(d, "ball_fric_func"));
+    for (int i = 0; i < static_cast<int>(std::lround(T / dt)); ++i) s.step(dt);
+    const double A = kG * (std::sin(a) - 0.1 * std::cos(a)), B = 0.1 * kG * std::cos(a);
+    const double expect = A / B * (T - (1 - std::exp(-B * T)) / B);
+    const double rel = std::abs(s.st.body_pos[0].x() - expect) / expect;
+    EXPECT_LT(rel, 2e-3) << s.st.body_pos[0].x() << " m, closed form " << expect << " m";
+    occ_test::record(occ_test::current_test(), "distance with mu(v) vs closed form", rel, 2e-3, "relative");
+}
