@@ -37,7 +37,8 @@ def main():
         f.write("| test | quantity | measured | tolerance | unit | result |\n|---|---|---|---|---|---|\n")
         for _, rs in groups.items():
             for r in rs:
-                f.write("| %s | %s | %s | %s | %s | %s |\n" % tuple(r))
+                # a pipe inside a cell (|f - 1|) would split the markdown row
+                f.write("| %s | %s | %s | %s | %s | %s |\n" % tuple(str(c).replace("|", "\\|") for c in r))
         f.write("\n%d quantities, %d failed.\n" % (len(rows), len(failed)))
     for r in failed:
         print("verification FAILED: %s %s = %s (tolerance %s)" % (r[0], r[1], r[2], r[3]), file=sys.stderr)

@@ -171,17 +171,19 @@ ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, c
 ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid& em, const Vec3& cs, const Mat3& Rs,
                                  const Ellipsoid& es, const Vec3& guess) {
     // Bounding spheres first: a super-ellipsoid lies inside its box [-a, a], within |a| of its
-    // centre. Farther apart than the two radii, they are apart by at least the difference
-    // (a lower bound of the gap, as the header promises), and no Newton step is needed.
+    // centre (an ellipsoid within max a_i). Farther apart than the two radii, the line of
+    // centres n separates them, g(n) < 0 is a lower bound of the gap (as the header promises)
+    // and the support points along it are the surface points: no Newton step is needed.
     const Vec3 dc = cs - cm;
-    const double reach = em.semi_axis.norm() + es.semi_axis.norm(), dist2 = dc.squaredNorm();
+    auto radius = [](const Ellipsoid& e) { return e.degree == 2 ? e.semi_axis.maxCoeff() : e.semi_axis.norm(); };
+    const double reach = radius(em) + radius(es), dist2 = dc.squaredNorm();
     if (dist2 > reach * reach) {
         ContactPoint apart;
-        const double dist = std::sqrt(dist2);
-        apart.penetration = reach - dist;
-        apart.normal = dc / dist;
-        apart.point_master = cm + em.semi_axis.norm() * apart.normal;
-        apart.point_slave = cs - es.semi_axis.norm() * apart.normal;
+        apart.normal = dc / std::sqrt(dist2);
+        const Vec3 dm = Rm.transpose() * apart.normal, ds = -(Rs.transpose() * apart.normal);
+        apart.penetration = support(em, dm) + support(es, ds) - apart.normal.dot(dc);
+        apart.point_master = cm + Rm * support_point(em, dm);
+        apart.point_slave = cs + Rs * support_point(es, ds);
         return apart;
     }
     const Pair pair(Rm, Rs, em, es, dc);

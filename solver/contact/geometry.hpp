@@ -85,7 +85,9 @@ ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid
 // A point p (an FE node) against an ellipsoid master (c, R): its penetration depth is the
 // ellipsoid-ellipsoid depth with a slave of zero size (h_S = 0), min over unit d of
 // h_M(d) - d.(p - c): for a point inside, its distance to the surface along the normal d*.
-// point_master = the surface point p is pushed to, point_slave = p.
+// point_master = the surface point p is pushed to, point_slave = p. Warm-start it from the
+// pair's stored normal (the separating direction while apart): from an arbitrary guess a point
+// deep inside can settle in a local minimum; a cold start (zero guess) always finds the least.
 ContactPoint point_in_ellipsoid(const Vec3& c, const Mat3& R, const Ellipsoid& e, const Vec3& p,
                                 const Vec3& guess = Vec3::Zero());
 

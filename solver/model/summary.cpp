@@ -177,7 +177,10 @@ std::string model_summary(const Model& m) {
       << " s, " << (c.method == IntegrationMethod::RungeKutta4 ? "RUNGE_KUTTA" : "EULER") << "\n";
     o << "output      every " << f("%g", c.output_step) << " s (kinematics every " << f("%g", c.output_step_ani) << " s)\n";
     o << "systems     " << m.systems.size() << ", bodies " << m.bodies.size() << ", joints " << m.joints.size()
-      << ", functions " << m.functions.size() << ", outputs " << m.body_outputs.size() + m.joint_outputs.size() + m.constraint_outputs.size() << "\n";
+      << ", functions " << m.functions.size() << ", outputs "
+      << m.body_outputs.size() + m.body_rel_outputs.size() + m.joint_outputs.size() + m.constraint_outputs.size() +
+             m.restraint_outputs.size() + m.fe_outputs.size() + m.contact_outputs.size()
+      << "\n";
     for (const auto& s : m.systems) {
         double mass = 0;
         for (int b : s.bodies) mass += m.bodies[b].mass;
@@ -210,7 +213,7 @@ std::string model_summary(const Model& m) {
     }
     auto body_name = [&](int b) { return b < 0 ? std::string("(reference space)") : m.bodies[static_cast<std::size_t>(b)].name; };
     if (!m.body_outputs.empty() || !m.joint_outputs.empty() || !m.constraint_outputs.empty() ||
-        !m.body_rel_outputs.empty() || !m.fe_outputs.empty()) {
+        !m.body_rel_outputs.empty() || !m.fe_outputs.empty() || !m.contact_outputs.empty()) {
         o << "\noutputs\n";
         for (const auto& b : m.body_outputs) o << "  " << b.name << "  (OUTPUT_BODY on " << body_name(b.body) << ")\n";
         for (const auto& b : m.body_rel_outputs)
@@ -226,6 +229,8 @@ std::string model_summary(const Model& m) {
             o << ")\n";
         }
         for (const auto& j : m.joint_outputs) o << "  " << j.name << "  (OUTPUT_JOINT_DOF of " << m.joints[j.joint].name << ")\n";
+        for (const auto& co : m.contact_outputs)
+            o << "  " << co.name << "  (OUTPUT_CONTACT of " << m.contacts[static_cast<std::size_t>(co.contact)].name << ")\n";
         for (const auto& co : m.constraint_outputs)
             o << "  " << co.name << "  (OUTPUT_JOINT_CONSTRAINT of " << m.joints[co.joint].name << ", on the "
               << (co.on_child ? "child" : "parent") << ")\n";

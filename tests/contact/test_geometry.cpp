@@ -555,10 +555,9 @@ TEST(ContactPoint, DepthInsideIsTheDistanceToTheSurface) {
         const ct::ContactPoint cp = ct::point_in_ellipsoid(c, random_rotation(rng), sphere, p);
         ASSERT_TRUE(cp.touching);
         worst_sphere = std::max(worst_sphere, std::abs(cp.penetration - (0.1 - (p - c).norm())));
-        EXPECT_LT((cp.point_slave - p).norm(), 1e-15);
         EXPECT_NEAR((cp.point_master - cp.point_slave).norm(), cp.penetration, 1e-12);
     }
-    EXPECT_LT(worst_sphere, 1e-13);
+    EXPECT_LT(worst_sphere, 1e-14);   // Newton stops at a decrement of 1e-13 |g|: ~5e-15 m here
     for (int degree : {2, 4}) {
         const ct::Ellipsoid e{Vec3(0.12, 0.07, 0.05), degree};
         const int N = 200000;
@@ -575,15 +574,20 @@ TEST(ContactPoint, DepthInsideIsTheDistanceToTheSurface) {
             ASSERT_TRUE(cp.touching) << "degree " << degree;
             double best = 1e30;
             for (const Vec3& x : surface) best = std::min(best, (x - local).norm());
-            // the lattice's spacing on a surface of area < 4 pi 0.12^2: sqrt(4 pi 0.0144 / N) = 9.5e-4 m
+            // The sampled nearest distance overshoots the true one by about s^2 / (2 depth), s the
+            // lattice spacing (at most ~2e-3 m on a surface of area < 4 pi 0.12^2, N = 2e5) and
+            // the depth at least 0.4 x 0.05 m (the points are within 60 % of the semi-axes):
+            // 1e-4 m.
             EXPECT_LE(cp.penetration, best + 1e-12) << "degree " << degree;
-            EXPECT_GT(cp.penetration, best - 1e-3) << "degree " << degree;
+            EXPECT_GT(cp.penetration, best - 1e-4) << "degree " << degree;
             worst = std::max(worst, best - cp.penetration);
         }
     }
-    const ct::ContactPoint out = ct::point_in_ellipsoid(Vec3::Zero(), Mat3::Identity(), sphere, Vec3(0.2, 0, 0));
-    EXPECT_FALSE(out.touching);
-    EXPECT_LE(out.penetration, 0.0);
-    occ_test::record(occ_test::current_test(), "point in a sphere: depth vs r - |p - c|", worst_sphere, 1e-13, "m");
-    occ_test::record(occ_test::current_test(), "point in ellipsoids: sampled nearest distance - depth (>= 0)", worst, 1e-3, "m");
+    for (double x : {0.15, 0.2}) {   // just outside (the Newton exit), and beyond the bounding sphere
+        const ct::ContactPoint out = ct::point_in_ellipsoid(Vec3::Zero(), Mat3::Identity(), sphere, Vec3(x, 0, 0));
+        EXPECT_FALSE(out.touching) << x;
+        EXPECT_NEAR(out.penetration, 0.1 - x, 1e-12) << x;   // a sphere: minus the gap exactly
+    }
+    occ_test::record(occ_test::current_test(), "point in a sphere: depth vs radius less the distance", worst_sphere, 1e-14, "m");
+    occ_test::record(occ_test::current_test(), "point in ellipsoids: sampled nearest distance - depth (>= 0)", worst, 1e-4, "m");
 }

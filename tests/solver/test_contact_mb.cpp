@@ -335,7 +335,8 @@ TEST(ContactMb, AGroupOnBothSidesMakesEachPairOnce) {
 // FRIC_FUNC: a friction coefficient that grows with the sliding speed, mu(v) = 0.1 + 0.1 v / (1
 // m/s), on the tilted plane of the test above (a ball that cannot turn). The slider obeys
 // dv/dt = A - B v with A = g (sin a - 0.1 cos a), B = 0.1 g cos a: x(T) = A / B (T - (1 -
-// exp(-B T)) / B). Tolerance 2e-3 as there (the regularisation's start-up).
+// exp(-B T)) / B). Tolerance 1e-3: the regularisation's start-up, argued as there, costs
+// mu0 g cos a v_eps T / (A x(T)) = 3.7e-4 here (a constant mu = 0.1 would be 8.8 % off).
 TEST(ContactMb, FrictionFunctionOfTheSlidingSpeed) {
     const double r = 0.05, k = 1e6, a = 30 * kPi / 180, T = 0.3, dt = 2e-5;
     const double gx = kG * std::sin(a), gz = -kG * std::cos(a), d0 = -gz / k;
@@ -346,6 +347,6 @@ TEST(ContactMb, FrictionFunctionOfTheSlidingSpeed) {
     const double A = kG * (std::sin(a) - 0.1 * std::cos(a)), B = 0.1 * kG * std::cos(a);
     const double expect = A / B * (T - (1 - std::exp(-B * T)) / B);
     const double rel = std::abs(s.st.body_pos[0].x() - expect) / expect;
-    EXPECT_LT(rel, 2e-3) << s.st.body_pos[0].x() << " m, closed form " << expect << " m";
-    occ_test::record(occ_test::current_test(), "distance with mu(v) vs closed form", rel, 2e-3, "relative");
+    EXPECT_LT(rel, 1e-3) << s.st.body_pos[0].x() << " m, closed form " << expect << " m";
+    occ_test::record(occ_test::current_test(), "distance with mu(v) vs closed form", rel, 1e-3, "relative");
 }
