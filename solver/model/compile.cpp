@@ -784,8 +784,9 @@ private:
             if (c->hysteresis != Hysteresis::None || c->damp_coef != 0 || c->damp_function >= 0)
                 ix_.fail(r, "CONTACT_TYPE", "COMBINED is built for elastic characteristics without damping: \"" + c->name +
                                                 "\" (" + m_.where(c->loc) + ") has " +
-                                                (c->hysteresis != Hysteresis::None ? "a HYS_MODEL" : "damping") +
-                                                " (damp the contact itself with its DAMP_COEF)");
+                                                (c->hysteresis != Hysteresis::None
+                                                     ? "a HYS_MODEL (give the contact its own CHAR, hysteresis included)"
+                                                     : "damping (damp the contact itself with its DAMP_COEF)"));
             const FunctionXY& L = c->load[0];
             if (L.x.size() < 2)
                 ix_.fail(r, "CONTACT_TYPE", "COMBINED needs contact forces that rise with the penetration: \"" + c->name +

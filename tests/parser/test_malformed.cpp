@@ -136,6 +136,8 @@ const std::vector<Case> kCases = {
     {"contact_two_planes.xml", nullptr, 29, {"CONTACT.MB_MB \"Drop\"", "are both planes"}},
     {"contact_no_characteristic.xml", nullptr, 28, {"no contact characteristic for the pair", "CONTACT_FORCE.CHAR"}},
     {"contact_char_is_load.xml", nullptr, 29, {"CONTACT_FORCE.CHAR", "needs a CHARACTERISTIC.CONTACT"}},
+    {"contact_combined_hysteresis.xml", nullptr, 29, {"CONTACT_TYPE=\"COMBINED\"", "elastic characteristics", "has a HYS_MODEL"}},
+    {"contact_friction_twice.xml", nullptr, 28, {"CONTACT.MB_MB \"Drop\"", "FRIC_FUNC", "not both"}},
     {"fe_node_supported_twice.xml", nullptr, 29, {"SUPPORT \"Pad2_sup\": node 4 is already supported", "fe_node_supported_twice.xml:28", "one body"}},
     {"fe_shell_with_mooney_rivlin.xml", nullptr, 26, {"(SHELL4)", "has no plane-stress (shell, membrane) kernel"}},
     {"fe_rigid_element_two_bodies.xml", nullptr, 35, {"RIGID_ELEMENT \"Pad_rig\": node 1 is supported on BODY \"Arm_bod\"", "node 7 on BODY \"Hand_bod\"", "fe_rigid_element_two_bodies.xml:33", "moves with one body"}},

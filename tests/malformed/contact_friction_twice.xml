@@ -1,0 +1,31 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<MADYMO RELEASE="R2021">
+  <CONTROL_ANALYSIS.TIME TIME_END="0.01" TIME_STEP="1e-5"/>
+  <FUNCTION.XY NAME="Ball_fun">
+    <TABLE TYPE="XY_PAIR"><![CDATA[
+      | XI YI |
+      0     0
+      0.01  1000
+      0.02  800
+    ]]></TABLE>
+  </FUNCTION.XY>
+  <FUNCTION.XY NAME="Stiff_fun">
+    <TABLE TYPE="XY_PAIR"><![CDATA[
+      | XI YI |
+      0     0
+      0.01  1000
+    ]]></TABLE>
+  </FUNCTION.XY>
+  <CHARACTERISTIC.CONTACT NAME="Ball_chr" LOAD_FUNC="Stiff_fun"/>
+  <SYSTEM.REF_SPACE NAME="Ground">
+    <SURFACE.PLANE NAME="Floor" POINT_1="-1 -1 0" POINT_2="1 -1 0" POINT_3="-1 1 0"/>
+  </SYSTEM.REF_SPACE>
+  <SYSTEM.MODEL NAME="S">
+    <BODY.RIGID NAME="Ball" MASS="1" INERTIA="0.001 0.001 0.001 0 0 0"/>
+    <JOINT.FREE NAME="Free"><CRDSYS_OBJECT_2.MB BODY="Ball"/></JOINT.FREE>
+    <SURFACE.ELLIPSOID NAME="Shell" SEMI_AXIS="0.05 0.05 0.05"><CRDSYS_OBJECT_1.MB BODY="Ball"/></SURFACE.ELLIPSOID>
+  </SYSTEM.MODEL>
+  <CONTACT.MB_MB NAME="Drop" MASTER_SURFACE="/Ground/Floor" SLAVE_SURFACE="/S/Shell" FRIC_COEF="0.3" FRIC_FUNC="Stiff_fun">
+    <CONTACT_FORCE.CHAR CHAR="Ball_chr"/>
+  </CONTACT.MB_MB>
+</MADYMO>
