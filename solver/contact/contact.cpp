@@ -131,23 +131,13 @@ void apply_contact_loads(const Model& model, mb::MbState& st, ContactState& cs) 
     cs.last_power = power;
 }
 
-double held_power(const mb::MbState& st, const std::vector<Vec3>& force, const std::vector<Vec3>& torque) {
-    double p = 0;
-    for (size_t b = 0; b < force.size(); ++b) {
-        const Vec3& w = st.body_omega[b];
-        p += force[b].dot(st.body_vel[b] + w.cross(st.body_com[b] - st.body_pos[b])) + torque[b].dot(w);
-    }
-    return p;
-}
-
 }  // namespace
 
 void contact_hook(const Model& model, mb::MbState& st, double time, const double* q, const double* u, void* user) {
     ContactState& cs = *static_cast<ContactState*>(user);
     mb::restraint_hook(model, st, time, q, u, cs.restraints);
-    // committed at the evaluations at the state itself (mb::restraint_hook's rule)
+    cs.commit_now = mb::evaluation_at_state(model, st, cs.in_step, cs.calls, q, u);   // the restraints' rule
     const int stages = model.control.method == IntegrationMethod::RungeKutta4 ? 4 : 1;
-    cs.commit_now = cs.in_step ? (cs.calls == 0 || cs.calls >= stages) : (q == st.q.data() && u == st.u.data());
     apply_contact_loads(model, st, cs);
     cs.commit_now = false;
     if (!cs.in_step) return;
@@ -194,7 +184,8 @@ void step_with_contacts(const Model& model, mb::MbState& st, mb::RestraintState&
         const auto& P = cs.stage_power;
         cs.work += dt / 6 * (P[0] + 2 * P[1] + 2 * P[2] + P[3]);
     } else {
-        cs.work += 0.5 * dt * (cs.stage_power[0] + held_power(st, cs.first_force, cs.first_torque));
+        static const std::vector<double> no_tau;   // contact loads act on bodies, not on joint coordinates
+        cs.work += 0.5 * dt * (cs.stage_power[0] + mb::power(st, st.u.data(), cs.first_force, cs.first_torque, no_tau));
     }
 }
 

@@ -399,17 +399,6 @@ void apply(const Model& model, MbState& st, RestraintState& rs, const Restraint&
 
 // Power of the restraint loads in rs.load_* (or the given per-body loads) with the
 // velocities in st and u, computed as the kernel computes the power of its loads.
-double power(const MbState& st, const double* u, const std::vector<Vec3>& force, const std::vector<Vec3>& torque,
-             const std::vector<double>& tau) {
-    double p = 0;
-    for (size_t b = 0; b < force.size(); ++b) {
-        const Vec3& w = st.body_omega[b];
-        const Vec3 vcom = st.body_vel[b] + w.cross(st.body_com[b] - st.body_pos[b]);
-        p += force[b].dot(vcom) + torque[b].dot(w);
-    }
-    for (size_t i = 0; i < tau.size(); ++i) p += tau[i] * u[i];
-    return p;
-}
 
 void commit(const Model& model, const MbState& st, RestraintState& rs) {
     std::array<double, 6> Q, Qd;
@@ -476,6 +465,23 @@ void apply_point_loads(const Model& model, MbState& st, double time) {
     }
 }
 
+double power(const MbState& st, const double* u, const std::vector<Vec3>& force, const std::vector<Vec3>& torque,
+             const std::vector<double>& tau) {
+    double p = 0;
+    for (size_t b = 0; b < force.size(); ++b) {
+        const Vec3& w = st.body_omega[b];
+        const Vec3 vcom = st.body_vel[b] + w.cross(st.body_com[b] - st.body_pos[b]);
+        p += force[b].dot(vcom) + torque[b].dot(w);
+    }
+    for (size_t i = 0; i < tau.size(); ++i) p += tau[i] * u[i];
+    return p;
+}
+
+bool evaluation_at_state(const Model& model, const MbState& st, bool in_step, int calls, const double* q, const double* u) {
+    const int stages = model.control.method == IntegrationMethod::RungeKutta4 ? 4 : 1;
+    return in_step ? (calls == 0 || calls >= stages) : (q == st.q.data() && u == st.u.data());
+}
+
 void restraint_hook(const Model& model, MbState& st, double time, const double* q, const double* u, void* user) {
     RestraintState& rs = *static_cast<RestraintState*>(user);
     apply_point_loads(model, st, time);   // external loads: not in rs.load_*, so their work stays external
@@ -484,7 +490,7 @@ void restraint_hook(const Model& model, MbState& st, double time, const double* 
     // forward(). Never at an intermediate stage (section 1.5 of the theory); committing the
     // same state twice changes nothing, and a step needs no evaluation of its own to commit.
     const int stages = model.control.method == IntegrationMethod::RungeKutta4 ? 4 : 1;
-    rs.commit_now = rs.in_step ? (rs.calls == 0 || rs.calls >= stages) : (q == st.q.data() && u == st.u.data());
+    rs.commit_now = evaluation_at_state(model, st, rs.in_step, rs.calls, q, u);
     apply_restraint_loads(model, st, q, u, rs);
     rs.commit_now = false;
     if (!rs.in_step) return;

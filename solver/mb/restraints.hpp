@@ -100,6 +100,19 @@ void apply_restraint_loads(const Model& model, MbState& st, const double* q, con
 // with the stage's body kinematics (LoadHook contract). Their work is external work.
 void apply_point_loads(const Model& model, MbState& st, double time);
 
+// The power of loads held on the bodies (per body: force at the centre of gravity, torque)
+// and of generalised joint loads tau, with the bodies' velocities in st and u: the kernel's own
+// form of the work of its external loads (the Euler quadrature of hook loads uses it).
+double power(const MbState& st, const double* u, const std::vector<Vec3>& force, const std::vector<Vec3>& torque,
+             const std::vector<double>& tau);
+
+// Whether a LoadHook evaluation is at the state itself, where histories are committed: the
+// first of a step (in_step, calls == 0: the state the previous step ended on), the end
+// evaluation of an Outputs::Full step (calls >= the integrator's stages), or forward() (q, u
+// are the state's own). Never an intermediate stage (docs/theory-restraints.md section 1.5).
+bool evaluation_at_state(const Model& model, const MbState& st, bool in_step, int calls, const double* q,
+                         const double* u);
+
 // Energies at the last committed state.
 RestraintEnergies restraint_energies(const Model& model, const RestraintState& rs);
 

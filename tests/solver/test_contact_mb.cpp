@@ -22,21 +22,12 @@ namespace {
 
 constexpr double kG = 9.81, kPi = 3.14159265358979323846;
 
-// A model stepped with its restraints and contacts (the run loop of simulation.cpp).
-struct ContactStepper {
-    Model model;
-    mb::MbState st;
-    mb::RestraintState rs;
-    contact::ContactState cs;
-    explicit ContactStepper(Model m) : model(std::move(m)) {
-        mb::init(model, st);
-        mb::init_restraints(model, st, rs);
-        contact::init_contacts(model, st, rs, cs);
-    }
-    ContactStepper(const ContactStepper&) = delete;   // cs and rs are pointed at by the hook
+// The contact tests step through the shared Stepper (restraints, point loads, contacts), and
+// check after every step that the state stayed finite.
+struct ContactStepper : occ::solver::testing::Stepper {
+    using Stepper::Stepper;
     void step(double dt) {
-        mb::clear_loads(st);
-        contact::step_with_contacts(model, st, rs, cs, dt);
+        Stepper::step(dt);
         ASSERT_FALSE(st.failed);
     }
 };

@@ -13,6 +13,7 @@
 #include "output/h5_writer.hpp"
 #include "parser/index.hpp"
 #include "parser/reader.hpp"
+#include "solver/contact/contact.hpp"
 #include "solver/mb/multibody.hpp"
 #include "solver/mb/restraints.hpp"
 #include "solver/model/compile.hpp"
@@ -67,19 +68,22 @@ inline std::string linear(const std::string& name, double slope) {
     return function(name, rows);
 }
 
-// A model stepped through the API with its restraints (and point loads).
+// A model stepped through the API with its restraints, point loads and contacts (the run
+// loop of simulation.cpp).
 struct Stepper {
     Model model;
     mb::MbState st;
     mb::RestraintState rs;
+    contact::ContactState cs;
     explicit Stepper(Model m) : model(std::move(m)) {
         mb::init(model, st);
         mb::init_restraints(model, st, rs);
+        contact::init_contacts(model, st, rs, cs);
     }
-    Stepper(const Stepper&) = delete;   // rs is pointed at by the state's hook
+    Stepper(const Stepper&) = delete;   // rs and cs are pointed at by the state's hook
     void step(double dt) {
         mb::clear_loads(st);
-        mb::step_with_restraints(model, st, rs, dt);
+        contact::step_with_contacts(model, st, rs, cs, dt);
     }
     int body(const std::string& path) const {
         for (size_t b = 0; b < model.bodies.size(); ++b)
