@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include "solver/contact/contact_fe.hpp"
 #include "solver/mb/multibody.hpp"
 
 namespace occ::solver {
@@ -53,21 +54,33 @@ void fe_accumulate_reactions(const Model& model, const fe::FeState& fe, Coupling
         for (int& k : c.cycles_summed) ++k;
 }
 
+// The MB_FE contacts of a cycle: the run's contact state and the bodies' path over the step.
+struct CycleContacts {
+    contact::ContactState* state = nullptr;
+    const contact::BodyPath* path = nullptr;
+    double s = 0;   // the cycle's start as a fraction of the multibody step
+};
+
 // One FE cycle of length dt of FE model m (all: m < 0): gravity at the cycle's start time,
-// the reactions accumulated, the step.
-void fe_cycle(const Model& model, fe::FeState& fe, Coupling& c, double dt, int m) {
+// the contact forces, the reactions accumulated, the step.
+void fe_cycle(const Model& model, fe::FeState& fe, Coupling& c, double dt, int m, const CycleContacts& contacts = {}) {
     const fe::FeModel& F = model.fe;
     system_gravity(model, fe.time, c);
     const auto [n0, n] = node_range(model, fe, m);
     for (std::size_t i = n0; i < n; ++i) {
-        if (fe.prescribed[i]) continue;
+        if (fe.prescribed[i]) {
+            if (contacts.state) std::fill_n(fe.f_ext.begin() + static_cast<std::ptrdiff_t>(3 * i), 3, 0.0);   // contact may load it
+            continue;
+        }
         const Vec3& g = c.system_gravity[static_cast<std::size_t>(F.node_model[i])];
         for (int k = 0; k < 3; ++k) fe.f_ext[3 * i + k] = F.mass[i] * g[k];
     }
+    if (contacts.state) contact::fe_contact_forces(model, *contacts.path, contacts.s, dt, fe, *contacts.state, m);
     // The reactions are those of the internal forces this cycle's velocity update uses (the
     // forces at the cycle's start): the free nodes receive exactly the opposite impulse.
     fe_accumulate_reactions(model, fe, c, m);
     fe::step(F, model.functions, fe, dt, m);
+    if (contacts.state) contact::fe_contact_work(fe, *contacts.state, dt);
 }
 
 // Cycles per multibody step of length h for a stable step dt_stable (x REDUCTION_FACTOR).
@@ -76,9 +89,16 @@ int cycles_for(double h, double rf, double dt_stable) {
     return std::max(1, static_cast<int>(std::ceil(h / (rf * dt_stable) * (1 - 1e-12))));
 }
 
+// FE model m's stable step: its elements' and its contacts' (contact_fe.hpp).
+double stable_step(const fe::FeState& fe, const contact::ContactState* contacts, std::size_t m) {
+    const double dt = fe.ranges[m].dt_stable;
+    return contacts ? std::min(dt, contact::fe_contact_step(*contacts, static_cast<int>(m))) : dt;
+}
+
 }  // namespace
 
-void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h) {
+void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h,
+                   contact::ContactState* contacts) {
     const fe::FeModel& F = model.fe;
     c.reaction_sum.assign(3 * F.node_ids.size(), 0.0);
     c.moment_sum.assign(fe.omega.empty() ? 0 : 3 * F.node_ids.size(), 0.0);
@@ -90,6 +110,7 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
     c.system_gravity.assign(F.models.size(), Vec3::Zero());
     c.secant.assign(mb.body_rot.size(), Vec3::Zero());
     c.body_rot_prev = mb.body_rot;
+    c.body_pos_prev = mb.body_pos;
     // The supported nodes start where their bodies put them (the same as x0 unless the
     // compile-time pose and the initial state differ by rounding).
     for (const fe::Support& s : F.supports)
@@ -104,12 +125,14 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
     c.model_fe_step.assign(models, std::numeric_limits<double>::infinity());
     c.cycles = 1;
     c.fe_step = std::numeric_limits<double>::infinity();
+    if (contacts) contact::init_fe_contact_steps(model, fe, *contacts);
     for (std::size_t m = 0; m < models; ++m) {
         const double rf = F.models.empty() ? 1.0 : F.models[m].reduction_factor;
         const int given = F.models.empty() ? 0 : F.models[m].cycles;
+        const double dt_stable = stable_step(fe, contacts, m);
         c.model_cycles_given[m] = std::max(1, given);
-        c.model_cycles[m] = std::max(cycles_for(h, rf, fe.ranges[m].dt_stable), c.model_cycles_given[m]);
-        c.model_fe_step[m] = rf * fe.ranges[m].dt_stable;
+        c.model_cycles[m] = std::max(cycles_for(h, rf, dt_stable), c.model_cycles_given[m]);
+        c.model_fe_step[m] = rf * dt_stable;
         c.cycles = std::max(c.cycles, c.model_cycles[m]);
         if (c.model_fe_step[m] > 0) c.fe_step = std::min(c.fe_step, c.model_fe_step[m]);
     }
@@ -208,12 +231,12 @@ void set_support_motion(const Model& model, const mb::MbState& mb, fe::FeState& 
     // nodes' rotation rate must be this one; the body's omega(t+h) differs from it by
     // O(h dω/dt), which the rate-form shells integrate into bending strain (a plate on a
     // precessing body stored more energy than the body's kinetic energy).
-    if (!fe.omega.empty()) {
-        if (c.body_rot_prev.size() != mb.body_rot.size()) c.body_rot_prev = mb.body_rot;
-        for (std::size_t b = 0; b < mb.body_rot.size(); ++b) {
-            const Eigen::AngleAxisd aa(Mat3(mb.body_rot[b] * c.body_rot_prev[b].transpose()));
-            c.secant[b] = aa.angle() / h * aa.axis();
-        }
+    // The MB_FE contacts move the bodies' surfaces at the same rate.
+    if (c.body_rot_prev.size() != mb.body_rot.size()) c.body_rot_prev = mb.body_rot;
+    if (c.body_pos_prev.size() != mb.body_pos.size()) c.body_pos_prev = mb.body_pos;
+    for (std::size_t b = 0; b < mb.body_rot.size(); ++b) {
+        const Eigen::AngleAxisd aa(Mat3(mb.body_rot[b] * c.body_rot_prev[b].transpose()));
+        c.secant[b] = aa.angle() / h * aa.axis();
     }
     for (const fe::Support& s : model.fe.supports)
         for (std::size_t i = 0; i < s.nodes.size(); ++i) {
@@ -225,19 +248,21 @@ void set_support_motion(const Model& model, const mb::MbState& mb, fe::FeState& 
                 for (int k = 0; k < 3; ++k)
                     fe.omega[n + k] = s.body < 0 ? 0.0 : c.secant[static_cast<std::size_t>(s.body)][k];
         }
-    c.body_rot_prev = mb.body_rot;
 }
 
 }  // namespace
 
-FeAdvance advance_fe(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h) {
+FeAdvance advance_fe(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h,
+                     contact::ContactState* contacts) {
     set_support_motion(model, mb, fe, c, h);
+    if (contacts && !contact::has_fe_contacts(model)) contacts = nullptr;
+    const contact::BodyPath path{c.body_pos_prev, mb.body_pos, c.body_rot_prev, c.secant, h};
     FeAdvance r;
     r.dt_min = std::numeric_limits<double>::infinity();
     const double t0 = fe.time;
     for (std::size_t m = 0; m < fe.ranges.size() && !fe.failed; ++m) {
         const fe::FeModelInfo* info = model.fe.models.empty() ? nullptr : &model.fe.models[m];
-        const int now = cycles_for(h, info ? info->reduction_factor : 1.0, fe.ranges[m].dt_stable);
+        const int now = cycles_for(h, info ? info->reduction_factor : 1.0, stable_step(fe, contacts, m));
         // VARIABLE follows the current stable step both ways (never below the deck's NR_OF_CYCLES);
         // CONSTANT keeps the initial step while it is stable and shortens it only when deformation
         // (a densifying foam, a crushed element) makes the stable step shorter: never unstable.
@@ -246,12 +271,16 @@ FeAdvance advance_fe(const Model& model, const mb::MbState& mb, fe::FeState& fe,
         c.model_cycles_now[m] = k;
         const double dt = h / k;
         fe.time = t0;   // every model runs t -> t + h on its own clock
-        for (int j = 0; j < k && !fe.failed; ++j) fe_cycle(model, fe, c, dt, static_cast<int>(m));
+        for (int j = 0; j < k && !fe.failed; ++j)
+            fe_cycle(model, fe, c, dt, static_cast<int>(m), CycleContacts{contacts, &path, static_cast<double>(j) / k});
         r.dt_min = std::min(r.dt_min, dt);
         r.dt_max = std::max(r.dt_max, dt);
         r.cycles_max = std::max(r.cycles_max, k);
     }
     fe.time = t0 + h;
+    if (contacts) contact::fe_contact_reactions(*contacts, h);
+    c.body_rot_prev = mb.body_rot;
+    c.body_pos_prev = mb.body_pos;
     return r;
 }
 

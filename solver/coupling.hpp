@@ -13,11 +13,14 @@
 //      the bodies at t + h: no drift between nodes and bodies;
 //   4. each FE model runs its own k_m cycles of h / k_m from its own stable step and its
 //      CONTROL_FE_TIME_STEP (thesis B.2: models that are not in contact may subcycle
-//      independently; there is no FE contact yet): gravity on the free nodes, the
-//      central-difference step, the reactions accumulated. Steps 3 and 4 are advance_fe.
+//      independently): gravity on the free nodes, the MB_FE contact forces (with the bodies'
+//      surfaces moving along the step: contact_fe.hpp), the central-difference step, the
+//      reactions accumulated. Steps 3 and 4 are advance_fe. The contacts' reactions on the
+//      bodies are held over the next step (applied by the contact hook).
 // The supported nodes' mass is part of their bodies (compile_fe), so the nodes carry none.
 #include <vector>
 
+#include "solver/contact/contact.hpp"
 #include "solver/fe/fe.hpp"
 #include "solver/mb/mb_state.hpp"
 #include "solver/model/model.hpp"
@@ -43,12 +46,15 @@ struct Coupling {
     // shell nodes turn at the secant rate log(R(t+h) R(t)^T) / h, as their positions move on
     // the chord to x_body(t+h).
     std::vector<Mat3> body_rot_prev;
+    std::vector<Vec3> body_pos_prev;    // per body: its origin at the start of the coming step (CONTACT.MB_FE)
 };
 
 // Sizes the coupling, places the supported nodes on their bodies (init state) and chooses
 // the FE cycles per multibody step of length h from the stable step (NR_OF_CYCLES when the
 // deck gives one and it is stable).
-void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h);
+// `contacts` (or null): the run's contact state, whose MB_FE contacts also bound the FE steps.
+void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h,
+                   contact::ContactState* contacts = nullptr);
 
 // The pre-stressed start (INITIAL.FE_MODEL): the FE models with a settling time cycle
 // before TIME_START with their supports held where the bodies start (the others frozen),
@@ -68,6 +74,8 @@ struct FeAdvance {
     double dt_min = 0, dt_max = 0;      // the shortest and longest FE step taken
     int cycles_max = 0;                 // the most cycles of one model
 };
-FeAdvance advance_fe(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h);
+// `contacts`: the run's contact state (its MB_FE part is evaluated at every cycle), or null.
+FeAdvance advance_fe(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h,
+                     contact::ContactState* contacts = nullptr);
 
 }  // namespace occ::solver

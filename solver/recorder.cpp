@@ -424,7 +424,10 @@ void Recorder::fill_energy(const mb::MbState& state, const mb::RestraintState* r
     mb::RestraintEnergies r;
     if (restraints) r = mb::restraint_energies(model_, *restraints);
     double internal = r.internal();
-    // contact: like the restraints, internal; its energy is the work its forces took from the bodies
+    // contact: like the restraints, internal; its energy is the work its forces took from the
+    // bodies (in e.work_external) and from the FE nodes (the free nodes' share in
+    // f.work_external; on supported nodes it reaches the bodies through the supports, whose
+    // two sides cancel in the external work)
     const double contact_work = contacts_ ? contacts_->work : 0.0;
     double external = e.work_external - r.work - contact_work + e.work_motion;   // gravity is in the potential
     double kinetic = e.kinetic, hourglass = 0;
@@ -437,9 +440,9 @@ void Recorder::fill_energy(const mb::MbState& state, const mb::RestraintState* r
         kinetic += f.kinetic;
         internal += f.internal;
         hourglass = f.hourglass;
-        external += f.work_external + f.work_prescribed;
+        external += f.work_external + f.work_prescribed - (contacts_ ? contacts_->fe_work_free : 0.0);
     }
-    const double contact = -contact_work;
+    const double contact = contacts_ ? contact::contact_energy(*contacts_) : 0.0;
     double total = kinetic + e.potential + internal + hourglass + contact;
     energy_[0] = kinetic;
     energy_[1] = internal;

@@ -70,7 +70,7 @@ RunResult simulate(const Model& model, output::RunWriter& writer, const RunOptio
             fe_state.threads = options.threads;
             fe::init(model.fe, model.functions, fe_state);
             fe_state.time = c.time_start;
-            init_coupling(model, state, fe_state, coupling, dt);
+            init_coupling(model, state, fe_state, coupling, dt, &contacts);
             settle(model, state, fe_state, coupling);   // INITIAL.FE_MODEL (none: nothing)
             recorder.attach_fe(&fe_state);
             stats.dt_min = dt / coupling.cycles;
@@ -87,7 +87,7 @@ RunResult simulate(const Model& model, output::RunWriter& writer, const RunOptio
             contact::step_with_contacts(model, state, restraints, contacts, h);
             ++result.steps;
             if (has_fe && !state.failed) {
-                const FeAdvance a = advance_fe(model, state, fe_state, coupling, h);
+                const FeAdvance a = advance_fe(model, state, fe_state, coupling, h, &contacts);
                 fe_state.time = state.time;   // no drift of the FE clock against the multibody one
                 stats.dt_min = std::min(stats.dt_min, a.dt_min);
                 stats.dt_max = std::max(stats.dt_max, a.dt_max);

@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "solver/contact/contact_fe.hpp"
+#include "solver/contact/placement.hpp"
+
 namespace occ::solver::contact {
 namespace {
 
@@ -12,30 +15,19 @@ struct Placed {   // a surface in the reference space at the current stage
     Mat3 R = Mat3::Identity();
 };
 
+const Vec3 kOrigin = Vec3::Zero();
+const Mat3 kIdentity = Mat3::Identity();
+const Vec3& body_pos(const mb::MbState& st, int b) { return b < 0 ? kOrigin : st.body_pos[static_cast<size_t>(b)]; }
+const Mat3& body_rot(const mb::MbState& st, int b) { return b < 0 ? kIdentity : st.body_rot[static_cast<size_t>(b)]; }
+
 Placed place(const mb::MbState& st, const Surface& s) {
     Placed p;
-    if (s.body < 0) {
-        p.c = s.frame.origin;
-        p.R = s.frame.rot;
-        return p;
-    }
-    const auto b = static_cast<size_t>(s.body);
-    p.c = st.body_pos[b] + st.body_rot[b] * s.frame.origin;
-    p.R = st.body_rot[b] * s.frame.rot;
+    place_ellipsoid(s, body_pos(st, s.body), body_rot(st, s.body), p.c, p.R);
     return p;
 }
 
-// The plane's P1 and edges in the reference space.
 void place_plane(const mb::MbState& st, const Surface& s, Vec3& p1, Vec3& e1, Vec3& e2) {
-    if (s.body < 0) {
-        p1 = s.p1, e1 = s.e1, e2 = s.e2;
-        return;
-    }
-    const auto b = static_cast<size_t>(s.body);
-    const Mat3& R = st.body_rot[b];
-    p1 = st.body_pos[b] + R * s.p1;
-    e1 = R * s.e1;
-    e2 = R * s.e2;
+    contact::place_plane(s, body_pos(st, s.body), body_rot(st, s.body), p1, e1, e2);
 }
 
 Ellipsoid ellipsoid_of(const Surface& s) { return Ellipsoid{s.semi_axis, s.degree}; }
@@ -128,6 +120,17 @@ void apply_contact_loads(const Model& model, mb::MbState& st, ContactState& cs) 
             power += F.dot(v_rel);
         }
     }
+    // CONTACT.MB_FE: the reactions of the FE nodes, held over the step (contact_fe.hpp)
+    for (size_t b = 0; b < cs.fe_force.size(); ++b) {
+        const Vec3& F = cs.fe_force[b];
+        const Vec3& T = cs.fe_torque[b];
+        if (F.isZero(0) && T.isZero(0)) continue;
+        st.stage_force[b] += F;
+        st.stage_torque[b] += T;
+        cs.load_force[b] += F;
+        cs.load_torque[b] += T;
+        power += F.dot(point_velocity(st, static_cast<int>(b), st.body_com[b])) + T.dot(st.body_omega[b]);
+    }
     cs.last_power = power;
 }
 
@@ -156,20 +159,22 @@ void init_contacts(const Model& model, mb::MbState& st, mb::RestraintState& rs, 
     cs.restraints = &rs;
     const size_t nc = model.contacts.size(), nb = model.bodies.size();
     cs.first.assign(nc + 1, 0);
-    for (size_t c = 0; c < nc; ++c) cs.first[c + 1] = cs.first[c] + static_cast<int>(model.contacts[c].pairs.size());
+    for (size_t c = 0; c < nc; ++c)   // the multibody pairs (MB_FE pairs are node slots: contact_fe.hpp)
+        cs.first[c + 1] = cs.first[c] + (model.contacts[c].kind == ContactKind::MbMb ? static_cast<int>(model.contacts[c].pairs.size()) : 0);
     const auto np = static_cast<size_t>(cs.first[nc]);
     cs.out.assign(np, PairValue{});
     cs.history.assign(np, mb::CharHistory{});
     cs.guess.assign(np, Vec3::Zero());
     for (auto* v : {&cs.load_force, &cs.load_torque, &cs.first_force, &cs.first_torque}) v->assign(nb, Vec3::Zero());
-    if (np == 0) return;
+    init_fe_contacts(model, cs);
+    if (np == 0 && !has_fe_contacts(model)) return;
     st.hook = contact_hook;
     st.hook_user = &cs;
     mb::forward(model, st);   // the initial accelerations include the contact loads (and commit)
 }
 
 void step_with_contacts(const Model& model, mb::MbState& st, mb::RestraintState& rs, ContactState& cs, double dt) {
-    if (cs.out.empty()) {
+    if (st.hook != contact_hook) {   // no contacts
         mb::step_with_restraints(model, st, rs, dt);
         return;
     }
@@ -189,7 +194,8 @@ void step_with_contacts(const Model& model, mb::MbState& st, mb::RestraintState&
     }
 }
 
-Vec3 contact_force(const Model&, const ContactState& cs, int c) {
+Vec3 contact_force(const Model& model, const ContactState& cs, int c) {
+    if (model.contacts[static_cast<size_t>(c)].kind == ContactKind::MbFe) return cs.fe_resultant[static_cast<size_t>(c)];
     Vec3 F = Vec3::Zero();
     for (int k = cs.first[static_cast<size_t>(c)]; k < cs.first[static_cast<size_t>(c) + 1]; ++k)
         F += cs.out[static_cast<size_t>(k)].force;
@@ -201,7 +207,8 @@ std::vector<ContactPoint> initial_penetrations(const Model& model) {
     mb::init(model, st);
     std::vector<ContactPoint> out;
     for (const Contact& C : model.contacts)
-        for (const ContactPair& p : C.pairs) out.push_back(geometry(model, st, p, Vec3::Zero()));
+        if (C.kind == ContactKind::MbMb)
+            for (const ContactPair& p : C.pairs) out.push_back(geometry(model, st, p, Vec3::Zero()));
     return out;
 }
 
@@ -209,10 +216,11 @@ std::string contact_summary(const Model& model) {
     if (model.contacts.empty()) return "";
     std::ostringstream o;
     const std::vector<ContactPoint> initial = initial_penetrations(model);
-    o << "\ncontacts: " << model.contacts.size() << " (CONTACT.MB_MB)\n";
+    o << "\ncontacts: " << model.contacts.size() << "\n";
     std::size_t k = 0;
     for (const Contact& C : model.contacts) {
-        o << "  " << C.name << ": " << C.pairs.size() << " pair(s)";
+        if (C.kind != ContactKind::MbMb) continue;   // fe_contact_summary
+        o << "  " << C.name << " (CONTACT.MB_MB)" << ": " << C.pairs.size() << " pair(s)";
         if (C.friction_function >= 0) o << ", friction FRIC_FUNC";
         else if (C.friction > 0) o << ", friction " << C.friction;
         o << "\n";
@@ -229,7 +237,7 @@ std::string contact_summary(const Model& model) {
             o << "\n";
         }
     }
-    return o.str();
+    return o.str() + fe_contact_summary(model);
 }
 
 }  // namespace occ::solver::contact

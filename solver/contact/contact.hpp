@@ -19,6 +19,7 @@
 //
 // The states must not move while the hook is installed (st.hook_user points at cs).
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,14 @@ struct PairValue {
     Vec3 force = Vec3::Zero();     // on the slave (N, reference space), friction included
 };
 
+// CONTACT.MB_FE: one node against one master surface (contact_fe.hpp).
+struct NodeSlot {
+    mb::CharHistory history;       // committed at every FE cycle
+    Vec3 guess = Vec3::Zero();     // last normal (ellipsoids: the warm start)
+    double offset = 0;             // INITIAL_TYPE REMOVE: the initial depth still subtracted
+    std::int8_t state = 0;         // NodeSlotState (contact_fe.cpp)
+};
+
 struct ContactState {
     mb::RestraintState* restraints = nullptr;    // chained: its hook runs first
     // ---- per pair (flat over the contacts, Model order: first[c] .. first[c + 1]) ----
@@ -59,6 +68,22 @@ struct ContactState {
     double last_power = 0;
     std::vector<Vec3> load_force, load_torque;   // per body, this evaluation (about the centre of gravity)
     std::vector<Vec3> first_force, first_torque;   // Euler: the first evaluation's, held over the step
+    // ---- CONTACT.MB_FE (contact_fe.hpp), evaluated at the FE cycles ----
+    // Slots of contact c: fe_first[c] + pair x (its slave's node count) + node.
+    std::vector<int> fe_first;
+    std::vector<NodeSlot> fe_slots;
+    bool fe_started = false;                     // the slots' states are set at the first evaluation
+    std::vector<Vec3> fe_resultant;              // per contact: force on its slave nodes, last cycle (N)
+    std::vector<std::int32_t> fe_forced_node;    // this cycle's forced nodes and forces (for the work)
+    std::vector<Vec3> fe_forced;
+    std::vector<std::int8_t> fe_forced_free;     // ... whether the node is free (not prescribed)
+    std::vector<Vec3> fe_impulse, fe_angular_impulse;   // per body: the reactions' impulse over the cycles, and its
+                                                 // moment about the centre of gravity
+    std::vector<Vec3> fe_force, fe_torque;       // per body: the reactions held over the multibody step
+    std::vector<double> fe_dt_initial;           // per FE model: the step its slave nodes allow with the initial tangents
+    std::vector<double> fe_dt_last, fe_dt_now;   // ... with the tangents of the last step's / this step's touching nodes
+    double fe_work = 0;                          // of the contact forces on the FE nodes
+    double fe_work_free = 0;                     // ... on the free nodes (the part fe::step counts as external)
 };
 
 // After mb::init_restraints: sizes the state and, when the model has contacts, installs the
@@ -71,10 +96,10 @@ void step_with_contacts(const Model& model, mb::MbState& st, mb::RestraintState&
 // The LoadHook (user = ContactState*).
 void contact_hook(const Model& model, mb::MbState& st, double time, const double* q, const double* u, void* user);
 
-// The contact energy: work taken from the bodies so far (J).
-inline double contact_energy(const ContactState& cs) { return -cs.work; }
+// The contact energy: work the contact forces took from the bodies and the FE nodes so far (J).
+inline double contact_energy(const ContactState& cs) { return -(cs.work + cs.fe_work); }
 
-// Resultant force of contact c on its slave surfaces at the last evaluation (reference space).
+// Resultant force of contact c on its slave surfaces (MB_FE: nodes) at the last evaluation (reference space).
 Vec3 contact_force(const Model& model, const ContactState& cs, int c);
 
 // Penetration of every pair in the initial state, flat as ContactState::out.

@@ -223,9 +223,10 @@ ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid
     return cp;
 }
 
-ContactPoint point_in_ellipsoid(const Vec3& c, const Mat3& R, const Ellipsoid& e, const Vec3& p, const Vec3& guess) {
-    static const Ellipsoid kPoint{Vec3::Zero(), 2};
-    return ellipsoid_ellipsoid(c, R, e, p, Mat3::Identity(), kPoint, guess);
+ContactPoint point_in_ellipsoid(const Vec3& c, const Mat3& R, const Ellipsoid& e, const Vec3& p, const Vec3& guess,
+                                double radius) {
+    const Ellipsoid ball{Vec3::Constant(radius), 2};
+    return ellipsoid_ellipsoid(c, R, e, p, Mat3::Identity(), ball, guess);
 }
 
 }  // namespace occ::solver::contact

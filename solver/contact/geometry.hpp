@@ -88,7 +88,10 @@ ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid
 // point_master = the surface point p is pushed to, point_slave = p. Warm-start it from the
 // pair's stored normal (the separating direction while apart): from an arbitrary guess a point
 // deep inside can settle in a local minimum; a cold start (zero guess) always finds the least.
+// radius > 0: a ball of that radius around p (a shell node with half its thickness): the
+// slave is the sphere, h_S = radius, so the depth is the point's plus the radius exactly, and
+// point_slave = p - radius d* (the ball's deepest point).
 ContactPoint point_in_ellipsoid(const Vec3& c, const Mat3& R, const Ellipsoid& e, const Vec3& p,
-                                const Vec3& guess = Vec3::Zero());
+                                const Vec3& guess = Vec3::Zero(), double radius = 0);
 
 }  // namespace occ::solver::contact

@@ -1,5 +1,7 @@
 #include "solver/fe/mesh_tools.hpp"
 
+#include <algorithm>
+#include <map>
 #include <stdexcept>
 #include <utility>
 
@@ -53,6 +55,84 @@ std::vector<std::int32_t> hexa_to_tetra(const std::vector<std::int32_t>& hexa, c
             if (v6 < 0) std::swap(n[1], n[2]);   // the odd orders of the edges
             out.insert(out.end(), n, n + 4);
         }
+    return out;
+}
+
+namespace {
+
+// Faces of the solids in element-local node numbers, outward by the right-hand rule (HEXA8:
+// nodes 1-4 the bottom face counter-clockwise seen from +z, 5-8 above them; TETRA4: 1-2-3
+// counter-clockwise seen from node 4).
+constexpr int kHexaFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+constexpr int kTetraFaces[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+
+bool is_solid(Formulation f) {
+    return f == Formulation::Solid8Reduced || f == Formulation::Solid8Full || f == Formulation::Tetra4;
+}
+bool is_sheet(Formulation f) {
+    return f == Formulation::Shell3 || f == Formulation::Shell4 || f == Formulation::Membrane3 || f == Formulation::Membrane4;
+}
+
+// A face with repeated nodes (degenerate hexahedra) keeps its distinct nodes in order.
+std::array<std::int32_t, 4> distinct_face(const std::int32_t* n, int count) {
+    std::array<std::int32_t, 4> f{-1, -1, -1, -1};
+    int k = 0;
+    for (int i = 0; i < count; ++i)
+        if (k == 0 || (n[i] != f[static_cast<std::size_t>(k - 1)] && !(i == count - 1 && n[i] == f[0])))
+            f[static_cast<std::size_t>(k++)] = n[i];
+    if (k < 3) f[0] = -1;   // no area
+    return f;
+}
+
+}  // namespace
+
+std::vector<SurfaceSegment> surface_segments(const FeModel& fe, int fe_model, const std::vector<std::int32_t>& nodes) {
+    auto in_set = [&](const std::array<std::int32_t, 4>& f) {
+        for (const std::int32_t n : f)
+            if (n >= 0 && !std::binary_search(nodes.begin(), nodes.end(), n)) return false;
+        return true;
+    };
+    std::vector<SurfaceSegment> out;
+    // Solid faces keyed by their sorted nodes: a face met twice is between two solids.
+    std::map<std::array<std::int32_t, 4>, std::pair<int, SurfaceSegment>> faces;
+    for (std::size_t b = 0; b < fe.blocks.size(); ++b) {
+        const ElementBlock& B = fe.blocks[b];
+        if (fe.parts[static_cast<std::size_t>(B.part)].fe_model != fe_model) continue;
+        const int nn = nodes_per_element(B.formulation);
+        for (int e = 0; e < B.count; ++e) {
+            const std::int32_t* en = B.nodes.data() + static_cast<std::size_t>(e) * static_cast<std::size_t>(nn);
+            auto add_face = [&](const std::array<std::int32_t, 4>& f) {
+                if (f[0] < 0) return;
+                std::array<std::int32_t, 4> key = f;
+                std::sort(key.begin(), key.end());
+                auto [it, fresh] = faces.try_emplace(key, 0, SurfaceSegment{f, static_cast<int>(b), e});
+                ++it->second.first;
+                (void)fresh;
+            };
+            if (is_sheet(B.formulation)) {
+                SurfaceSegment s{distinct_face(en, nn), static_cast<int>(b), e};
+                if (s.nodes[0] >= 0 && in_set(s.nodes)) out.push_back(s);
+            } else if (B.formulation == Formulation::Tetra4) {
+                for (const auto& lf : kTetraFaces) {
+                    const std::int32_t f[3] = {en[lf[0]], en[lf[1]], en[lf[2]]};
+                    add_face(distinct_face(f, 3));
+                }
+            } else if (is_solid(B.formulation)) {
+                for (const auto& lf : kHexaFaces) {
+                    const std::int32_t f[4] = {en[lf[0]], en[lf[1]], en[lf[2]], en[lf[3]]};
+                    add_face(distinct_face(f, 4));
+                }
+            }
+        }
+    }
+    std::vector<SurfaceSegment> free;
+    for (const auto& [key, v] : faces)
+        if (v.first == 1 && in_set(v.second.nodes)) free.push_back(v.second);
+    // element order (deterministic, and neighbours stay near each other in memory)
+    std::sort(free.begin(), free.end(), [](const SurfaceSegment& a, const SurfaceSegment& b) {
+        return a.block != b.block ? a.block < b.block : a.element < b.element;
+    });
+    out.insert(out.end(), free.begin(), free.end());
     return out;
 }
 

@@ -29,6 +29,22 @@ BoxMesh box_mesh(int nx, int ny, int nz, const std::array<double, 3>& length,
 // ordered so that nodes 1-2-3 turn counter-clockwise seen from node 4 (positive volume in x).
 std::vector<std::int32_t> hexa_to_tetra(const std::vector<std::int32_t>& hexa, const std::vector<double>& x);
 
+// A contact surface's segments (solver/contact): triangles and quadrilaterals of node indices,
+// [3] = -1 for a triangle, each oriented so that the right-hand rule over its nodes gives the
+// outward normal, with the block and element it came from.
+struct SurfaceSegment {
+    std::array<std::int32_t, 4> nodes{-1, -1, -1, -1};
+    int block = -1, element = -1;
+};
+
+// The segments of FE model `fe_model` whose nodes are all in `nodes` (sorted): every shell and
+// membrane element (its node order gives the normal; both sides of it are surface), and every
+// free face of its solids, a face no other solid of the model shares (HEXA8 faces as listed in
+// mesh_tools.cpp, outward; a degenerate hexahedron's face with a repeated node is a triangle,
+// one with two repeated nodes is dropped). Faces between two solids are inside the body even
+// when only one of them is in the group (the group's part glued to another part).
+std::vector<SurfaceSegment> surface_segments(const FeModel& fe, int fe_model, const std::vector<std::int32_t>& nodes);
+
 // A model with one FE model, one block of `formulation` over the mesh, one part, `material`
 // and `property` (node and element ids 1..n), lumped mass from compute_lumped_mass.
 FeModel single_block_model(const std::vector<double>& x, const std::vector<std::int32_t>& connectivity,

@@ -31,7 +31,7 @@ const std::vector<std::string> kCompiled = {
     "RESTRAINT.JOINT", "RESTRAINT.KELVIN", "RESTRAINT.SIX_DOF", "COMP_SIX_DOF", "OUTPUT_RESTRAINT",
     "RESTRAINT.JOINT_STOP", "RESTRAINT.CARDAN", "RESTRAINT.POINT", "LOAD.POINT", "OUTPUT_BODY_REL",
     "CHARACTERISTIC.CONTACT", "SURFACE.ELLIPSOID", "SURFACE.PLANE", "GROUP_MB", "CONTACT.MB_MB", "CONTACT_FORCE.CHAR",
-    "OUTPUT_CONTACT"};
+    "OUTPUT_CONTACT", "CONTACT.MB_FE"};
 
 Mat3 axis_rotation(const std::string& axis, double angle) {
     Vec3 a = axis == "X" ? Vec3::UnitX() : axis == "Y" ? Vec3::UnitY() : Vec3::UnitZ();
@@ -71,10 +71,11 @@ public:
         for (const Record* o : ix_.children(root, "OUTPUT_RESTRAINT")) restraint_output(*o);
         for (const Record* r : ix_.children(root))
             if (r->keyword.rfind("INJURY.", 0) == 0) injury(*r);
-        compile_fe(ix_, m_, FeCompileMaps{function_index_, body_index_, system_index_});
+        fe_groups_ = compile_fe(ix_, m_, FeCompileMaps{function_index_, body_index_, system_index_});
         for (const auto& e : ix_.entries())
             if (e.record->keyword.rfind("SURFACE.", 0) == 0) surface(*e.record);
-        for (const Record* c : ix_.children(root, "CONTACT.MB_MB")) contact(*c);
+        for (const Record* c : ix_.children(root))
+            if (c->keyword == "CONTACT.MB_MB" || c->keyword == "CONTACT.MB_FE") contact(*c);
         for (const Record* o : ix_.children(root, "OUTPUT_CONTACT")) contact_output(*o);
         return std::move(m_);
     }
@@ -549,6 +550,7 @@ private:
         c.name = ix_.path_of(r);
         c.loc = r.loc;
         c.contact = r.keyword == "CHARACTERISTIC.CONTACT";
+        c.stress = c.contact && ix_.str(r, "CONTACT_MODEL") == "STRESS";
         if (c.contact) contact_characteristic_checks(r);
         const Record* lf = ix_.ref(r, "LOAD_FUNC");
         const Record* uf = ix_.ref(r, "UNLOAD_FUNC");
@@ -624,9 +626,6 @@ private:
 
     // ---- multibody contact (docs/theory-contact.md) ----
     void contact_characteristic_checks(const Record& r) {
-        if (ix_.str(r, "CONTACT_MODEL") == "STRESS")
-            ix_.fail(r, "CONTACT_MODEL", "STRESS (a stress against penetration, times the contact area) is not built yet: "
-                                         "give the force against penetration (CONTACT_MODEL=\"FORCE\")");
         const Record* lf = ix_.ref(r, "LOAD_FUNC");
         const FunctionXY& L = m_.functions[static_cast<size_t>(function_index_.at(lf))];
         // Contact pushes the surfaces apart: a force that falls with deeper penetration would
@@ -715,19 +714,17 @@ private:
         if (C.friction_function >= 0 && r.find("FRIC_COEF"))
             ix_.fail(r, "FRIC_FUNC", "give FRIC_COEF (a constant) or FRIC_FUNC (a function of the sliding speed), not both");
         C.damp_coef = ix_.real(r, "DAMP_COEF");
+        if (r.keyword == "CONTACT.MB_FE") return contact_mb_fe(r, std::move(C));
         const std::vector<int> master = contact_side(r, "MASTER_SURFACE"), slave = contact_side(r, "SLAVE_SURFACE");
         // The characteristic: the contact's own (CONTACT_FORCE.CHAR CHAR), else the master's
         // (CONTACT_TYPE MASTER, the default) or the slave's surface CHAR.
-        int own = -1;
-        std::string type = "MASTER";
-        const Record* cf = ix_.child(r, "CONTACT_FORCE.CHAR");
-        if (cf) {
-            type = ix_.str(*cf, "CONTACT_TYPE");
-            own = contact_characteristic_ref(*cf, "CHAR");
-            if (type == "COMBINED" && own >= 0)
-                ix_.fail(*cf, "CHAR", "COMBINED puts the master's and the slave's surface CHAR in series: give CHAR "
-                                      "(the contact's own characteristic) or CONTACT_TYPE=\"COMBINED\", not both");
-        }
+        const ContactForce f = contact_force_char(r);
+        const int own = f.own;
+        const std::string& type = f.type;
+        const Record* cf = f.record;
+        if (type == "COMBINED" && own >= 0)
+            ix_.fail(*cf, "CHAR", "COMBINED puts the master's and the slave's surface CHAR in series: give CHAR "
+                                  "(the contact's own characteristic) or CONTACT_TYPE=\"COMBINED\", not both");
         for (int mi : master)
             for (int si : slave) {
                 const Surface& M = m_.surfaces[static_cast<size_t>(mi)];
@@ -765,11 +762,89 @@ private:
                              "no contact characteristic for the pair \"" + M.name + "\" - \"" + S.name + "\": give the " +
                                  (type == "SLAVE" ? "slave" : "master") + " surface a CHAR (" + m_.where(src.loc) +
                                  "), or the contact a <CONTACT_FORCE.CHAR CHAR=\"...\"/>");
+                const Characteristic& ch = m_.characteristics[static_cast<size_t>(p.characteristic)];
+                if (ch.stress)
+                    ix_.fail(r, cf ? "" : "MASTER_SURFACE",
+                             "CHARACTERISTIC.CONTACT \"" + ch.name + "\" (" + m_.where(ch.loc) +
+                                 ") is a STRESS: between multibody surfaces the contact area is not built yet; give the "
+                                 "force against penetration (CONTACT_MODEL=\"FORCE\")");
                 C.pairs.push_back(p);
             }
         if (C.pairs.empty()) ix_.fail(r, "", "has no pair of surfaces that can touch");
         contact_index_[&r] = static_cast<int>(m_.contacts.size());
         m_.contacts.push_back(std::move(C));
+    }
+
+    // A contact's CONTACT_FORCE.CHAR: its own CHAR (-1 none) and CONTACT_TYPE (MASTER without one).
+    struct ContactForce {
+        const Record* record = nullptr;
+        int own = -1;
+        std::string type = "MASTER";
+    };
+    ContactForce contact_force_char(const Record& r) {
+        ContactForce f;
+        f.record = ix_.child(r, "CONTACT_FORCE.CHAR");
+        if (f.record) {
+            f.type = ix_.str(*f.record, "CONTACT_TYPE");
+            f.own = contact_characteristic_ref(*f.record, "CHAR");
+        }
+        return f;
+    }
+
+    // CONTACT.MB_FE: the nodes of an FE surface (the slave) against multibody surfaces (the
+    // master). Per master surface the characteristic is the contact's own CHAR, else
+    // (CONTACT_TYPE MASTER) the surface's CHAR, else (none, or CONTACT_TYPE SLAVE: the FE side's
+    // own stiffness) the penalty stiffness of the slave's material (-1).
+    void contact_mb_fe(const Record& r, Contact C) {
+        C.kind = ContactKind::MbFe;
+        const std::string init = ix_.str(r, "INITIAL_TYPE");
+        C.initial = init == "IGNORE" ? InitialPenetration::Ignore
+                    : init == "REMOVE" ? InitialPenetration::Remove : InitialPenetration::None;
+        const Record* sl = ix_.ref(r, "SLAVE_SURFACE");
+        if (sl->keyword != "GROUP_FE")
+            ix_.fail(r, "SLAVE_SURFACE", "needs a GROUP_FE, the FE nodes that touch (" + ix_.deck().where(*sl) + " is " +
+                                             sl->keyword + "; the master is the multibody side)");
+        if (const Record* ms = ix_.ref(r, "MASTER_SURFACE"); ms->keyword == "GROUP_FE")
+            ix_.fail(r, "MASTER_SURFACE", "needs a multibody surface or a GROUP_MB: in CONTACT.MB_FE the FE group is the "
+                                          "slave (its nodes against the surface); FE against FE is CONTACT.FE_FE");
+        C.fe_slave = fe_surface_index(*sl);
+        const FeSurface& S = m_.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+        const ContactForce f = contact_force_char(r);
+        const int own = f.own;
+        const std::string& type = f.type;
+        if (type == "COMBINED")
+            ix_.fail(*f.record, "CONTACT_TYPE", "COMBINED is built for CONTACT.MB_MB only: give the contact its own CHAR, "
+                                                "or CONTACT_TYPE=\"MASTER\" (the surface's CHAR) or \"SLAVE\" (a penalty "
+                                                "from the FE elements' own stiffness)");
+        for (int mi : contact_side(r, "MASTER_SURFACE")) {
+            const Surface& M = m_.surfaces[static_cast<size_t>(mi)];
+            ContactPair p;
+            p.master = mi;
+            p.characteristic = own >= 0 ? own : type == "MASTER" ? M.characteristic : -1;
+            const bool stress = p.characteristic >= 0 && m_.characteristics[static_cast<size_t>(p.characteristic)].stress;
+            // a bare node (a NODE_LIST node on no segment) has no area and no element stiffness
+            if (p.characteristic < 0 || stress)
+                for (size_t i = 0; i < S.nodes.size(); ++i)
+                    if (stress ? !(S.area[i] > 0) : !S.deformable[i])
+                        ix_.fail(r, "SLAVE_SURFACE",
+                                 "node " + std::to_string(m_.fe.node_ids[static_cast<size_t>(S.nodes[i])]) + " of GROUP_FE \"" +
+                                     S.name + "\" " + (stress ? "has no contact area (it is on no segment of the group), "
+                                                                 "which a STRESS characteristic needs"
+                                                               : "has no stiffness of its own for a penalty (it is on no "
+                                                                 "segment, or only on rigid or NULL elements)") +
+                                     ": give the contact a FORCE characteristic (<CONTACT_FORCE.CHAR CHAR=\"...\"/>)");
+            C.pairs.push_back(p);
+        }
+        contact_index_[&r] = static_cast<int>(m_.contacts.size());
+        m_.contacts.push_back(std::move(C));
+    }
+
+    int fe_surface_index(const Record& g) {
+        if (auto it = fe_surface_index_.find(&g); it != fe_surface_index_.end()) return it->second;
+        const int i = static_cast<int>(m_.fe_surfaces.size());
+        m_.fe_surfaces.push_back(fe_surface(ix_, m_, fe_groups_, g));
+        fe_surface_index_[&g] = i;
+        return i;
     }
 
     // CONTACT_TYPE=COMBINED: the two surfaces' characteristics in series, both carrying the
@@ -830,8 +905,8 @@ private:
         o.name = r.name();
         o.loc = r.loc;
         const Record* c = ix_.ref(r, "CONTACT");
-        if (c->keyword != "CONTACT.MB_MB")
-            ix_.fail(r, "CONTACT", "needs a CONTACT.MB_MB (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
+        if (c->keyword != "CONTACT.MB_MB" && c->keyword != "CONTACT.MB_FE")
+            ix_.fail(r, "CONTACT", "needs a CONTACT.MB_MB or CONTACT.MB_FE (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
         o.contact = contact_index_.at(c);
         const std::string filter = ix_.str(r, "FILTER");
         o.filter = filter == "NONE" ? "" : filter;
@@ -1124,7 +1199,8 @@ private:
     Model m_;
     std::unordered_map<const Record*, int> function_index_, body_index_, joint_index_, system_index_;
     std::unordered_map<const Record*, int> characteristic_index_, restraint_index_;
-    std::unordered_map<const Record*, int> surface_index_, contact_index_;
+    std::unordered_map<const Record*, int> surface_index_, contact_index_, fe_surface_index_;
+    FeGroups fe_groups_;
     std::map<std::pair<int, int>, int> combined_index_;   // (master, slave characteristic) -> COMBINED
     std::unordered_map<int, const Record*> lock_record_;   // joint -> its INITIAL.JOINT_STATUS LOCK
 };

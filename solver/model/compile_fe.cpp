@@ -9,6 +9,7 @@
 #include "parser/text_util.hpp"
 #include "solver/fe/elements.hpp"
 #include "solver/fe/fe.hpp"
+#include "solver/fe/mesh_tools.hpp"
 #include "solver/mb/multibody.hpp"
 
 namespace occ::solver {
@@ -89,6 +90,8 @@ MassProperties combine(const MassProperties& a, const MassProperties& b, double 
 class FeCompiler {
 public:
     FeCompiler(const DeckIndex& ix, Model& m, const FeCompileMaps& maps) : ix_(ix), m_(m), maps_(maps), fe_(m.fe) {}
+
+    FeGroups groups() const { return FeGroups{group_nodes_, group_model_}; }
 
     void run() {
         const Record& root = ix_.deck().root;
@@ -833,8 +836,77 @@ private:
 
 }  // namespace
 
-void compile_fe(const DeckIndex& index, Model& model, const FeCompileMaps& maps) {
-    FeCompiler(index, model, maps).run();
+FeGroups compile_fe(const DeckIndex& index, Model& model, const FeCompileMaps& maps) {
+    FeCompiler c(index, model, maps);
+    c.run();
+    return c.groups();
+}
+
+FeSurface fe_surface(const DeckIndex& ix, const Model& m, const FeGroups& groups, const Record& g) {
+    const fe::FeModel& F = m.fe;
+    FeSurface S;
+    S.name = ix.path_of(g);
+    S.loc = g.loc;
+    const std::vector<int>& gn = groups.nodes.at(&g);
+    S.fe_model = groups.model.at(&g);
+    const std::vector<std::int32_t> group_nodes(gn.begin(), gn.end());
+    const std::vector<fe::SurfaceSegment> segs = fe::surface_segments(F, S.fe_model, group_nodes);
+    std::vector<std::int32_t> nodes;
+    if (g.find("NODE_LIST")) nodes = group_nodes;   // the user's nodes, every one
+    for (const fe::SurfaceSegment& s : segs) {
+        S.segments.push_back(s.nodes);
+        for (const std::int32_t n : s.nodes)
+            if (n >= 0) nodes.push_back(n);
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    if (nodes.empty())
+        ix.fail(g, "", "has no contact surface: none of its elements is a shell or membrane or has a free solid face "
+                       "(give it the PART_LIST of the parts that touch, or a NODE_LIST)");
+    S.nodes = nodes;
+    S.area.assign(nodes.size(), 0.0);
+    S.half_thickness.assign(nodes.size(), 0.0);
+    S.deformable.assign(nodes.size(), 0);
+    auto slot = [&](std::int32_t n) {
+        return static_cast<size_t>(std::lower_bound(S.nodes.begin(), S.nodes.end(), n) - S.nodes.begin());
+    };
+    auto X = [&](std::int32_t n) {
+        const double* p = F.x0.data() + 3 * static_cast<size_t>(n);
+        return Vec3(p[0], p[1], p[2]);
+    };
+    std::vector<std::vector<std::pair<int, int>>> elems(nodes.size());
+    for (const fe::SurfaceSegment& s : segs) {
+        const bool tri = s.nodes[3] < 0;
+        const int k = tri ? 3 : 4;
+        // |(x2 - x0) x (x3 - x1)| / 2 for a quadrilateral (exact when flat), half the cross product for a triangle
+        const Vec3 a = tri ? Vec3((X(s.nodes[1]) - X(s.nodes[0])).cross(X(s.nodes[2]) - X(s.nodes[0])))
+                           : Vec3((X(s.nodes[2]) - X(s.nodes[0])).cross(X(s.nodes[3]) - X(s.nodes[1])));
+        const double area = 0.5 * a.norm();
+        const fe::ElementBlock& B = F.blocks[static_cast<size_t>(s.block)];
+        const fe::Part& P = F.parts[static_cast<size_t>(B.part)];
+        const bool sheet = B.formulation == fe::Formulation::Shell3 || B.formulation == fe::Formulation::Shell4 ||
+                           B.formulation == fe::Formulation::Membrane3 || B.formulation == fe::Formulation::Membrane4;
+        for (int i = 0; i < k; ++i) {
+            const std::int32_t n = s.nodes[static_cast<size_t>(i)];
+            const size_t j = slot(n);
+            S.area[j] += area / k;
+            elems[j].emplace_back(s.block, s.element);
+            if (!P.rigid && F.mass[static_cast<size_t>(n)] > 0) S.deformable[j] = 1;
+            if (sheet)
+                S.half_thickness[j] = std::max(S.half_thickness[j], 0.5 * F.properties[static_cast<size_t>(P.property)].thickness);
+        }
+    }
+    S.elem_first.assign(1, 0);
+    for (auto& e : elems) {
+        std::sort(e.begin(), e.end());
+        e.erase(std::unique(e.begin(), e.end()), e.end());
+        for (const auto& [b, el] : e) {
+            S.elem_block.push_back(b);
+            S.elem_index.push_back(el);
+        }
+        S.elem_first.push_back(static_cast<std::int32_t>(S.elem_block.size()));
+    }
+    return S;
 }
 
 const std::vector<std::string>& compiled_fe_keywords() { return kFeKeywords; }

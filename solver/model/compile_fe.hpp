@@ -19,7 +19,19 @@ struct FeCompileMaps {
     const std::unordered_map<const parser::Record*, int>& systems;
 };
 
-void compile_fe(const parser::DeckIndex& index, Model& model, const FeCompileMaps& maps);
+// The GROUP_FE groups compile_fe resolved: their nodes (sorted node indices) and FE model.
+struct FeGroups {
+    std::unordered_map<const parser::Record*, std::vector<int>> nodes;
+    std::unordered_map<const parser::Record*, int> model;
+};
+
+FeGroups compile_fe(const parser::DeckIndex& index, Model& model, const FeCompileMaps& maps);
+
+// The contact surface of GROUP_FE `group` (Model::FeSurface): its segments (fe::surface_segments),
+// its contact nodes, and per node the tributary area, the shell half thickness and the
+// elements of its segments. Throws DeckError (at the group's line) for a group without nodes.
+FeSurface fe_surface(const parser::DeckIndex& index, const Model& model, const FeGroups& groups,
+                     const parser::Record& group);
 
 // Keywords compile_fe turns into Model data.
 const std::vector<std::string>& compiled_fe_keywords();

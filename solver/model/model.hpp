@@ -131,6 +131,7 @@ enum class Hysteresis { None, Shifted /* HYS_MODEL 1 */, Slope /* HYS_MODEL 2 */
 struct Characteristic {
     std::string name;
     bool contact = false;                     // CHARACTERISTIC.CONTACT (load against penetration)
+    bool stress = false;                      // CONTACT_MODEL=STRESS: Pa against penetration (FE contacts: x the node's area)
     std::array<FunctionXY, 2> load, unload;   // by side; unload empty when not given
     bool has_unload = false;
     Hysteresis hysteresis = Hysteresis::None;
@@ -245,18 +246,49 @@ struct Surface {
     parser::SourceLoc loc;
 };
 
+// A finite-element contact surface (CONTACT.MB_FE slave, CONTACT.FE_FE): the segments of a
+// GROUP_FE (its shells and membranes, and the free faces of the FE model's solids whose nodes are
+// all in the group) and the nodes that contact tests (the segments' nodes; a NODE_LIST group
+// adds its listed nodes). Built by compile from fe::surface_segments (solver/fe/mesh_tools.hpp).
+struct FeSurface {
+    std::string name;                                 // the GROUP_FE path
+    int fe_model = 0;
+    std::vector<std::array<std::int32_t, 4>> segments;   // node indices, outward by the right-hand rule; [3] = -1: a triangle
+    std::vector<std::int32_t> nodes;                  // sorted
+    // per entry of `nodes`:
+    std::vector<double> area;                         // tributary area of its segments (m^2; 0 for a bare node)
+    std::vector<double> half_thickness;               // half the thickest shell or membrane at it (contact offset, m)
+    // per node, the elements of its segments (block, element), [elem_first[i], elem_first[i + 1]):
+    // their current stable steps give the node's penalty stiffness and its contact step bound
+    std::vector<std::int32_t> elem_first, elem_block, elem_index;
+    std::vector<std::int8_t> deformable;              // per node: 1 when one of its elements has stress and mass
+    parser::SourceLoc loc;
+};
+
 // CONTACT.MB_MB: every master surface against every slave surface of the contact (groups
 // expanded), each pair with its characteristic (force against penetration).
+// CONTACT.MB_FE: every master surface against every node of the slave FE surface; pair.slave
+// is -1 and pair.characteristic -1 means the penalty stiffness of the slave's elements
+// (solver/contact/contact_fe.hpp).
 struct ContactPair {
     int master = -1, slave = -1;  // indices into Model::surfaces
     int characteristic = -1;      // a CHARACTERISTIC.CONTACT
 };
+enum class ContactKind { MbMb, MbFe };
+// INITIAL_TYPE: what a pair that penetrates at TIME_START does. None: it is pushed apart
+// (contact from the start); Ignore: it is left out until it has separated once; Remove: its
+// initial penetration is an offset subtracted from its penetration, which shrinks to the least
+// penetration it reaches (so it touches at the initial depth, and normally once it separated).
+enum class InitialPenetration { None, Ignore, Remove };
 struct Contact {
     std::string name;
+    ContactKind kind = ContactKind::MbMb;
     std::vector<ContactPair> pairs;
+    int fe_slave = -1;            // MbFe: index into Model::fe_surfaces
+    InitialPenetration initial = InitialPenetration::None;
     double friction = 0;          // FRIC_COEF
     int friction_function = -1;   // FRIC_FUNC: coefficient against sliding speed; -1 none
-    double damp_coef = 0;         // DAMP_COEF (N s/m), added to the characteristic's
+    double damp_coef = 0;         // DAMP_COEF (N s/m), added to the characteristic's (FE: per node)
     parser::SourceLoc loc;
 };
 
@@ -291,6 +323,7 @@ struct Model {
     std::vector<FeOutput> fe_outputs;
     std::vector<Surface> surfaces;
     std::vector<Contact> contacts;
+    std::vector<FeSurface> fe_surfaces;
     std::vector<ContactOutput> contact_outputs;
     std::vector<std::string> warnings;   // complete messages with file:line
     std::vector<std::string> deck_files; // for runtime messages: loc.file indexes this

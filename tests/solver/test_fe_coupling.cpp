@@ -39,20 +39,6 @@ struct Bar {
     double density = 1000, E = 2e6, nu = 0.3;
 };
 
-// The node and HEXA8 tables of a box mesh (ids from 1, part 1).
-void mesh_tables(std::ostringstream& o, const fe::BoxMesh& mesh) {
-    o << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
-    for (int i = 0; i < mesh.node_count(); ++i)
-        o << "      " << i + 1 << " " << mesh.x[3 * i] << " " << mesh.x[3 * i + 1] << " " << mesh.x[3 * i + 2] << "\n";
-    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
-    for (std::size_t e = 0; e < mesh.hexa.size() / 8; ++e) {
-        o << "      " << e + 1 << " 1";
-        for (int k = 0; k < 8; ++k) o << " " << mesh.hexa[8 * e + k] + 1;
-        o << "\n";
-    }
-    o << "      ]]></TABLE>\n";
-}
-
 // A deck: body "Base" on a FREE joint (initial velocity v0 along x), an ISOLIN bar of
 // one-point hexahedra along x whose x = 0 face is supported on it. `extra_body` goes into
 // BODY.RIGID (COMPENSATE ...), `fe_control` into FE_MODEL.
@@ -71,7 +57,7 @@ std::string bar_deck(const Bar& b, double v0, double h, double t_end, const std:
       << "    <JOINT.FREE ID=\"1\" NAME=\"Base_jnt\"><CRDSYS_OBJECT_2.MB BODY=\"Base\"/></JOINT.FREE>\n"
       << "    <INITIAL.JOINT_VEL JOINT=\"Base_jnt\" V1=\"" << v0 << "\" V3=\"" << 0.3 * v0 << "\"/>\n"
       << "    <FE_MODEL ID=\"1\" NAME=\"Bar\">\n" << fe_control;
-    mesh_tables(o, mesh);
+    o << occ_test::box_tables(mesh);
     o << "      <MATERIAL.ISOLIN ID=\"1\" NAME=\"Rubber\" DENSITY=\"" << b.density << "\" E=\"" << b.E << "\" NU=\"" << b.nu
       << "\"/>\n"
       << "      <PROPERTY.SOLID8 ID=\"1\" NAME=\"Solid\"/>\n"
@@ -428,7 +414,7 @@ std::string hanging_deck(double settle_time, double t_end) {
       << "    <BODY.RIGID ID=\"1\" NAME=\"Ceiling\" MASS=\"1\" INERTIA=\"0.1 0.1 0.1 0 0 0\"/>\n"
       << "    <JOINT.BRAC ID=\"1\" NAME=\"Fix\"><CRDSYS_OBJECT_2.MB BODY=\"Ceiling\"/></JOINT.BRAC>\n"
       << "    <FE_MODEL ID=\"1\" NAME=\"Bar\">\n";
-    mesh_tables(o, mesh);
+    o << occ_test::box_tables(mesh);
     std::string top;
     for (int j = 0; j <= 1; ++j)
         for (int i = 0; i <= 1; ++i) top += (top.empty() ? "" : " ") + std::to_string(mesh.node(i, j, nz) + 1);

@@ -13,26 +13,7 @@
 #include "test_deck_util.hpp"
 #include "test_mb_util.hpp"
 
-// ---- allocation counter: operator new replaced for this test program. Weak, so that another
-// test file of test_solver may replace it too without a link error; the test checks that
-// this counter is the one in use and skips otherwise. ----
-namespace {
-std::atomic<long> g_mb_allocations{0};
-}
-__attribute__((weak)) void* operator new(std::size_t n) {
-    g_mb_allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(n ? n : 1)) return p;
-    throw std::bad_alloc();
-}
-__attribute__((weak)) void* operator new[](std::size_t n) {
-    g_mb_allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(n ? n : 1)) return p;
-    throw std::bad_alloc();
-}
-__attribute__((weak)) void operator delete(void* p) noexcept { std::free(p); }
-__attribute__((weak)) void operator delete[](void* p) noexcept { std::free(p); }
-__attribute__((weak)) void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-__attribute__((weak)) void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace occ::solver::mb {
 namespace {
@@ -374,10 +355,10 @@ void noop_hook(const Model&, MbState& st, double, const double*, const double*, 
 
 TEST(MbLoads, StepDoesNotAllocate) {
     {   // Is the counter above the operator new in use?
-        const long before = g_mb_allocations.load();
+        const long before = occ_test::g_allocations.load();
         void* probe = ::operator new(32);  // a direct call: not elided like a new-expression
         ::operator delete(probe);
-        if (g_mb_allocations.load() == before) GTEST_SKIP() << "another replacement of operator new is linked";
+        if (occ_test::g_allocations.load() == before) GTEST_SKIP() << "another replacement of operator new is linked";
     }
     for (const auto method : {IntegrationMethod::Euler, IntegrationMethod::RungeKutta4}) {
         for (const Outputs out : {Outputs::Full, Outputs::Kinematics}) {
@@ -390,14 +371,14 @@ TEST(MbLoads, StepDoesNotAllocate) {
             st.outputs = out;
             st.hook = noop_hook;
             for (int i = 0; i < 5; ++i) step(model, st, 1e-4);
-            const long before = g_mb_allocations.load();
+            const long before = occ_test::g_allocations.load();
             for (int i = 0; i < 200; ++i) {
                 clear_loads(st);
                 add_force_at_point(model, st, 2, Vec3(1, 2, 3), st.body_pos[2]);
                 step(model, st, 1e-4);
                 (void)point_kinematics(model, st, 5, Vec3(0.1, 0, 0));
             }
-            EXPECT_EQ(g_mb_allocations.load() - before, 0);
+            EXPECT_EQ(occ_test::g_allocations.load() - before, 0);
             ASSERT_FALSE(st.failed);
         }
     }
@@ -408,10 +389,10 @@ TEST(MbLoads, StepDoesNotAllocate) {
 // forward() (which commits the histories).
 TEST(MbLoads, StepWithRestraintsDoesNotAllocate) {
     {
-        const long before = g_mb_allocations.load();
+        const long before = occ_test::g_allocations.load();
         void* probe = ::operator new(32);
         ::operator delete(probe);
-        if (g_mb_allocations.load() == before) GTEST_SKIP() << "another replacement of operator new is linked";
+        if (occ_test::g_allocations.load() == before) GTEST_SKIP() << "another replacement of operator new is linked";
     }
     std::string d = occ::solver::testing::linear("k", 50) + occ::solver::testing::constant("f", 2);
     d += R"(  <CHARACTERISTIC.LOAD NAME="k" LOAD_FUNC="k" DAMP_COEF="0.1"/>
@@ -443,12 +424,12 @@ TEST(MbLoads, StepWithRestraintsDoesNotAllocate) {
             occ::solver::testing::Stepper s(occ::solver::testing::model_of(deck, "alloc"));
             s.st.outputs = out;
             for (int i = 0; i < 5; ++i) s.step(1e-4);
-            const long before = g_mb_allocations.load();
+            const long before = occ_test::g_allocations.load();
             for (int i = 0; i < 200; ++i) {
                 s.step(1e-4);
                 if (i % 50 == 0) forward(s.model, s.st);
             }
-            EXPECT_EQ(g_mb_allocations.load() - before, 0) << method;
+            EXPECT_EQ(occ_test::g_allocations.load() - before, 0) << method;
             ASSERT_FALSE(s.st.failed);
         }
     }

@@ -33,22 +33,7 @@ struct Mesh {
     std::vector<int> part;   // per element: PART id
 };
 
-// The node table and one HEXA8 table of a box mesh (ids from 1).
-std::string tables(const Mesh& m) {
-    std::ostringstream o;
-    o.precision(17);
-    o << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
-    for (int i = 0; i < m.box.node_count(); ++i)
-        o << "      " << i + 1 << " " << m.box.x[3 * i] << " " << m.box.x[3 * i + 1] << " " << m.box.x[3 * i + 2] << "\n";
-    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
-    for (std::size_t e = 0; e < m.box.hexa.size() / 8; ++e) {
-        o << "      " << e + 1 << " " << m.part[e];
-        for (int k = 0; k < 8; ++k) o << " " << m.box.hexa[8 * e + k] + 1;
-        o << "\n";
-    }
-    o << "      ]]></TABLE>\n";
-    return o.str();
-}
+std::string tables(const Mesh& m) { return occ_test::box_tables(m.box, m.part); }
 
 // ---- a free block: 3 x 2 x 1 steel hexahedra, 0.3 x 0.2 x 0.1 m, off the origin ----
 // Elements i = 0, 1 are part 1, i = 2 part 2; RIGID_ELEMENTs "A" (part 1) and "B" (part 2)

@@ -1,0 +1,401 @@
+#include "solver/contact/contact_fe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "solver/contact/placement.hpp"
+#include "solver/mb/multibody.hpp"
+
+namespace occ::solver::contact {
+namespace {
+
+// What a node slot is doing. A node in front of a plane that moves behind it within its
+// bounds is in contact; one that gets behind the plane beyond its edges (around it), or
+// starts behind it with INITIAL_TYPE IGNORE, is left alone until it is in front again: a
+// plane has no depth, so without this a node that went round the edge would be pulled
+// through the plane from behind.
+enum NodeSlotState : std::int8_t { kFront = 0, kTouching = 1, kBehind = 2 };
+
+// A master surface at one FE cycle.
+struct Placed {
+    const Surface* s = nullptr;
+    int body = -1;
+    Vec3 c = Vec3::Zero();            // ellipsoid centre
+    Mat3 R = Mat3::Identity();
+    Ellipsoid e;
+    double reach = 0;                 // the bounding sphere's radius
+    Vec3 p1 = Vec3::Zero(), e1 = Vec3::Zero(), e2 = Vec3::Zero(), n = Vec3::Zero();   // plane
+    double area = 0;
+    // the body's motion at the cycle: origin, velocity of the origin, angular velocity, centre of gravity
+    Vec3 pos = Vec3::Zero(), vel = Vec3::Zero(), omega = Vec3::Zero(), com = Vec3::Zero();
+};
+
+Placed place_at(const Model& model, const BodyPath* path, const mb::MbState* st, const Surface& S, double s) {
+    Placed p;
+    p.s = &S;
+    p.body = S.body;
+    Mat3 rot = Mat3::Identity();
+    if (S.body >= 0) {
+        const auto b = static_cast<size_t>(S.body);
+        if (path) {
+            const Vec3& w = path->omega[b];
+            const double angle = w.norm() * s * path->h;
+            rot = angle > 0 ? Mat3(Eigen::AngleAxisd(angle, w.normalized()).toRotationMatrix() * path->rot0[b]) : path->rot0[b];
+            p.pos = path->pos0[b] + s * (path->pos1[b] - path->pos0[b]);
+            p.vel = (path->pos1[b] - path->pos0[b]) / path->h;
+            p.omega = w;
+        } else {
+            rot = st->body_rot[b];
+            p.pos = st->body_pos[b];
+            p.vel = st->body_vel[b];
+            p.omega = st->body_omega[b];
+        }
+        p.com = p.pos + rot * model.bodies[b].com;
+    }
+    if (S.kind == SurfaceKind::Ellipsoid) {
+        place_ellipsoid(S, p.pos, rot, p.c, p.R);
+        p.e = Ellipsoid{S.semi_axis, S.degree};
+        // a super-ellipsoid lies in its box [-a, a] (an ellipsoid within its largest semi-axis)
+        p.reach = S.degree == 2 ? S.semi_axis.maxCoeff() : S.semi_axis.norm();
+    } else {
+        place_plane(S, p.pos, rot, p.p1, p.e1, p.e2);
+        const Vec3 m = p.e1.cross(p.e2);
+        p.area = m.norm();
+        p.n = m / p.area;
+    }
+    return p;
+}
+
+struct NodeHit {
+    bool inside = true;       // within the plane's bounds (ellipsoids: always)
+    double depth = 0;         // > 0 penetrating
+    Vec3 normal = Vec3::Zero(), point = Vec3::Zero();   // master -> node; the master surface point
+};
+
+// The node at x with the half thickness r against a placed master surface.
+NodeHit node_hit(const Placed& M, const Vec3& x, double r, const Vec3& guess) {
+    NodeHit h;
+    if (M.s->kind == SurfaceKind::Plane) {
+        const double above = M.n.dot(x - M.p1);   // the node's height over the plane
+        h.depth = r - above;
+        h.normal = M.n;
+        h.point = x - above * M.n;
+        // coordinates in the parallelogram with the dual basis (geometry.cpp ellipsoid_plane)
+        const Vec3 q = h.point - M.p1;
+        const double a = q.dot(M.e2.cross(M.n)) / M.area, b = q.dot(M.n.cross(M.e1)) / M.area;
+        h.inside = a >= 0 && a <= 1 && b >= 0 && b <= 1;
+        return h;
+    }
+    const Vec3 d = x - M.c;
+    const double dist2 = d.squaredNorm(), reach = M.reach + r;
+    if (dist2 > reach * reach) {   // outside the bounding sphere: apart, no Newton solve
+        const double dist = std::sqrt(dist2);
+        h.depth = reach - dist;
+        h.normal = d / dist;
+        h.point = M.c + M.reach * h.normal;
+        return h;
+    }
+    const ContactPoint cp = point_in_ellipsoid(M.c, M.R, M.e, x, guess, r);
+    h.depth = cp.penetration;
+    h.normal = cp.normal;
+    h.point = cp.point_master;
+    return h;
+}
+
+// The slot's state at the first evaluation, from INITIAL_TYPE.
+void start_slot(const Contact& C, const NodeHit& h, NodeSlot& slot) {
+    slot.guess = h.normal;
+    if (!(h.depth > 0)) return;
+    if (!h.inside || C.initial == InitialPenetration::Ignore) {
+        slot.state = kBehind;
+        return;
+    }
+    slot.state = kTouching;
+    if (C.initial == InitialPenetration::Remove) slot.offset = h.depth;
+}
+
+// The effective penetration after the slot's state update; <= 0: no force.
+double update_slot(const NodeHit& h, NodeSlot& slot) {
+    slot.guess = h.normal;
+    if (!(h.depth > 0)) {   // apart: the next contact loads afresh, from its real depth
+        slot.state = kFront;
+        slot.offset = 0;
+        slot.history = mb::CharHistory{};
+        return 0;
+    }
+    if (slot.state == kBehind) return 0;
+    if (!h.inside) {
+        slot.state = kBehind;
+        slot.history = mb::CharHistory{};
+        return 0;
+    }
+    slot.state = kTouching;
+    slot.offset = std::min(slot.offset, h.depth);   // REMOVE: the least depth reached stays the zero
+    return h.depth - slot.offset;
+}
+
+double friction_coefficient(const Model& model, const Contact& c, double speed) {
+    return c.friction_function >= 0 ? model.functions[static_cast<size_t>(c.friction_function)](speed) : c.friction;
+}
+
+Vec3 node_x(const fe::FeState& fe, std::int32_t n) {
+    const double* p = fe.x.data() + 3 * static_cast<size_t>(n);
+    return Vec3(p[0], p[1], p[2]);
+}
+
+// The smallest current stable step of node j's elements (mass scaling included).
+double node_element_step(const Model& model, const fe::FeState& fe, const FeSurface& S, size_t j) {
+    double dt = std::numeric_limits<double>::infinity();
+    for (auto i = static_cast<size_t>(S.elem_first[j]); i < static_cast<size_t>(S.elem_first[j + 1]); ++i) {
+        const auto b = static_cast<size_t>(S.elem_block[i]);
+        const int e = S.elem_index[i];
+        dt = std::min(dt, fe::scaled_step(model.fe.blocks[b], e, fe.blocks[b].dt_crit[static_cast<size_t>(e)]));
+    }
+    return dt;
+}
+
+// The slope of a piecewise-linear function at x (its end segments extended).
+double slope(const FunctionXY& f, double x) {
+    const size_t n = f.x.size();
+    if (n < 2) return 0;
+    size_t i = 1;
+    while (i + 1 < n && !(x < f.x[i])) ++i;
+    return (f.y[i] - f.y[i - 1]) / (f.x[i] - f.x[i - 1]);
+}
+
+// The characteristic's stiffest tangent at penetration d: loading, unloading, hysteresis slope.
+double tangent(const Characteristic& c, double d) {
+    double k = slope(c.load[0], d);
+    if (c.has_unload) k = std::max(k, slope(c.unload[0], d));
+    if (c.hysteresis == Hysteresis::Slope) k = std::max(k, c.hys_slope);
+    return std::max(k, 0.0);
+}
+
+// The central-difference bound of a node (contact_fe.hpp): mass m, element step dt_e, contact
+// tangent k, damping c.
+double node_step(double m, double dt_e, double k, double c) {
+    const double omega = std::sqrt(4 / (dt_e * dt_e) + k / m);
+    const double zeta = c / (2 * m * omega);
+    return 2 / omega * (std::sqrt(1 + zeta * zeta) - zeta);
+}
+
+// Contact tangent and damping of node j of pair `pair` at penetration d (the penalty: from dt_e).
+void node_spring(const Model& model, const Contact& C, const ContactPair& pair, const FeSurface& S, size_t j, double m,
+                 double dt_e, double d, double& k, double& c) {
+    c = C.damp_coef;
+    if (pair.characteristic < 0) {
+        k = kPenaltyScale * m / (dt_e * dt_e);
+        return;
+    }
+    const Characteristic& ch = model.characteristics[static_cast<size_t>(pair.characteristic)];
+    const double scale = ch.stress ? S.area[j] : 1.0;
+    k = scale * tangent(ch, d);
+    c += scale * ch.damp_coef;
+}
+
+}  // namespace
+
+void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactState& cs) {
+    const size_t models = fe.ranges.size();
+    const double inf = std::numeric_limits<double>::infinity();
+    cs.fe_dt_initial.assign(models, inf);
+    cs.fe_dt_last.assign(models, inf);
+    cs.fe_dt_now.assign(models, inf);
+    for (const Contact& C : model.contacts) {
+        if (C.kind != ContactKind::MbFe) continue;
+        const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+        double& bound = cs.fe_dt_initial[std::min(static_cast<size_t>(S.fe_model), models - 1)];
+        for (const ContactPair& pair : C.pairs)
+            for (size_t j = 0; j < S.nodes.size(); ++j) {
+                const auto n = static_cast<size_t>(S.nodes[j]);
+                const double m = model.fe.mass[n], dt_e = node_element_step(model, fe, S, j);
+                if (fe.prescribed[n] || !(m > 0) || !std::isfinite(dt_e)) continue;   // it does not integrate
+                double k, c;
+                node_spring(model, C, pair, S, j, m, dt_e, 0.0, k, c);
+                bound = std::min(bound, node_step(m, dt_e, k, c));
+            }
+    }
+}
+
+double fe_contact_step(const ContactState& cs, int m) {
+    const auto i = static_cast<size_t>(m);
+    if (i >= cs.fe_dt_initial.size()) return std::numeric_limits<double>::infinity();
+    return std::min(cs.fe_dt_initial[i], cs.fe_dt_last[i]);
+}
+
+bool has_fe_contacts(const Model& model) {
+    return std::any_of(model.contacts.begin(), model.contacts.end(),
+                       [](const Contact& c) { return c.kind == ContactKind::MbFe; });
+}
+
+void init_fe_contacts(const Model& model, ContactState& cs) {
+    const size_t nc = model.contacts.size();
+    cs.fe_first.assign(nc + 1, 0);
+    size_t nodes_max = 0;
+    for (size_t c = 0; c < nc; ++c) {
+        const Contact& C = model.contacts[c];
+        int n = 0;
+        if (C.kind == ContactKind::MbFe) {
+            const size_t nodes = model.fe_surfaces[static_cast<size_t>(C.fe_slave)].nodes.size();
+            n = static_cast<int>(C.pairs.size() * nodes);
+            nodes_max += C.pairs.size() * nodes;
+        }
+        cs.fe_first[c + 1] = cs.fe_first[c] + n;
+    }
+    cs.fe_slots.assign(static_cast<size_t>(cs.fe_first[nc]), NodeSlot{});
+    cs.fe_started = false;
+    cs.fe_resultant.assign(nc, Vec3::Zero());
+    // at most one force per slot and cycle: reserved once, no allocation in the cycles
+    cs.fe_forced_node.clear();
+    cs.fe_forced.clear();
+    cs.fe_forced_free.clear();
+    cs.fe_forced_node.reserve(nodes_max);
+    cs.fe_forced.reserve(nodes_max);
+    cs.fe_forced_free.reserve(nodes_max);
+    const size_t nb = model.bodies.size();
+    for (auto* v : {&cs.fe_impulse, &cs.fe_angular_impulse, &cs.fe_force, &cs.fe_torque}) v->assign(nb, Vec3::Zero());
+    cs.fe_work = cs.fe_work_free = 0;
+}
+
+void fe_contact_forces(const Model& model, const BodyPath& path, double s, double dt, fe::FeState& fe,
+                       ContactState& cs, int m) {
+    cs.fe_forced_node.clear();
+    cs.fe_forced.clear();
+    cs.fe_forced_free.clear();
+    const bool start = !cs.fe_started;
+    for (size_t ci = 0; ci < model.contacts.size(); ++ci) {
+        const Contact& C = model.contacts[ci];
+        if (C.kind != ContactKind::MbFe) continue;
+        const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+        if (m >= 0 && S.fe_model != m) continue;
+        Vec3& resultant = cs.fe_resultant[ci];
+        resultant.setZero();
+        const size_t nn = S.nodes.size();
+        for (size_t k = 0; k < C.pairs.size(); ++k) {
+            const ContactPair& pair = C.pairs[k];
+            const Placed M = place_at(model, &path, nullptr, model.surfaces[static_cast<size_t>(pair.master)], s);
+            const Characteristic* ch =
+                pair.characteristic >= 0 ? &model.characteristics[static_cast<size_t>(pair.characteristic)] : nullptr;
+            NodeSlot* slots = cs.fe_slots.data() + cs.fe_first[ci] + k * nn;
+            for (size_t j = 0; j < nn; ++j) {
+                const std::int32_t node = S.nodes[j];
+                const Vec3 x = node_x(fe, node);
+                NodeSlot& slot = slots[j];
+                const NodeHit h = node_hit(M, x, S.half_thickness[j], slot.guess);
+                if (start) start_slot(C, h, slot);
+                const double delta = update_slot(h, slot);
+                if (!(delta > 0)) continue;
+                const double* vn_ = fe.v.data() + 3 * static_cast<size_t>(node);
+                const Vec3 v_surface = M.vel + M.omega.cross(h.point - M.pos);
+                const Vec3 v_rel = Vec3(vn_[0], vn_[1], vn_[2]) - v_surface;
+                const double vn = v_rel.dot(h.normal), rate = -vn;
+                const double mass = model.fe.mass[static_cast<size_t>(node)];
+                const double dt_e = node_element_step(model, fe, S, j);
+                double Fn = C.damp_coef * rate;
+                if (ch) {
+                    // FE cycles are states, not stages: the history is committed at every one
+                    mb::char_commit(*ch, slot.history, delta);
+                    const double scale = ch->stress ? S.area[j] : 1.0;
+                    Fn += scale * (mb::char_elastic(*ch, slot.history, delta) + mb::char_damping(model, *ch, rate));
+                } else {
+                    Fn += kPenaltyScale * mass / (dt_e * dt_e) * delta;   // the element's own stiffness, a tenth of it
+                }
+                if (mass > 0 && std::isfinite(dt_e) && !fe.prescribed[static_cast<size_t>(node)]) {
+                    double k_t, c_t;
+                    node_spring(model, C, pair, S, j, mass, dt_e, delta, k_t, c_t);
+                    double& now = cs.fe_dt_now[static_cast<size_t>(S.fe_model)];
+                    now = std::min(now, node_step(mass, dt_e, k_t, c_t));
+                }
+                if (!(Fn > 0)) continue;   // never pulls
+                Vec3 F = Fn * h.normal;
+                const Vec3 vt = v_rel - vn * h.normal;
+                const double speed = vt.norm();
+                const double mu = friction_coefficient(model, C, speed);
+                if (mu > 0) F -= mu * Fn / std::sqrt(speed * speed + kFrictionSlip * kFrictionSlip) * vt;
+                double* f = fe.f_ext.data() + 3 * static_cast<size_t>(node);
+                for (int i = 0; i < 3; ++i) f[i] += F[i];
+                resultant += F;
+                cs.fe_forced_node.push_back(node);
+                cs.fe_forced.push_back(F);
+                cs.fe_forced_free.push_back(fe.prescribed[static_cast<size_t>(node)] ? 0 : 1);
+                if (M.body >= 0) {   // the reaction, at the node: collinear with the node's force
+                    const auto b = static_cast<size_t>(M.body);
+                    cs.fe_impulse[b] -= dt * F;
+                    cs.fe_angular_impulse[b] -= dt * (x - M.com).cross(F);
+                }
+            }
+        }
+    }
+    cs.fe_started = true;
+}
+
+void fe_contact_work(const fe::FeState& fe, ContactState& cs, double dt) {
+    for (size_t i = 0; i < cs.fe_forced_node.size(); ++i) {
+        const double* v = fe.v.data() + 3 * static_cast<size_t>(cs.fe_forced_node[i]);
+        const double w = dt * (cs.fe_forced[i][0] * v[0] + cs.fe_forced[i][1] * v[1] + cs.fe_forced[i][2] * v[2]);
+        cs.fe_work += w;
+        if (cs.fe_forced_free[i]) cs.fe_work_free += w;
+    }
+}
+
+void fe_contact_reactions(ContactState& cs, double h) {
+    cs.fe_dt_last.swap(cs.fe_dt_now);
+    std::fill(cs.fe_dt_now.begin(), cs.fe_dt_now.end(), std::numeric_limits<double>::infinity());
+    for (size_t b = 0; b < cs.fe_force.size(); ++b) {
+        cs.fe_force[b] = cs.fe_impulse[b] / h;
+        cs.fe_torque[b] = cs.fe_angular_impulse[b] / h;
+        cs.fe_impulse[b].setZero();
+        cs.fe_angular_impulse[b].setZero();
+    }
+}
+
+std::string fe_contact_summary(const Model& model) {
+    std::ostringstream o;
+    mb::MbState st;
+    bool have_state = false;
+    for (const Contact& C : model.contacts) {
+        if (C.kind != ContactKind::MbFe) continue;
+        if (!have_state) {
+            mb::init(model, st);
+            have_state = true;
+        }
+        const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+        o << "  " << C.name << " (CONTACT.MB_FE): " << S.nodes.size() << " node(s) of GROUP_FE \"" << S.name << "\" ("
+          << S.segments.size() << " segment(s)) against " << C.pairs.size() << " surface(s)";
+        if (C.friction_function >= 0) o << ", friction FRIC_FUNC";
+        else if (C.friction > 0) o << ", friction " << C.friction;
+        o << ", INITIAL_TYPE "
+          << (C.initial == InitialPenetration::Ignore ? "IGNORE" : C.initial == InitialPenetration::Remove ? "REMOVE" : "NONE")
+          << "\n";
+        for (const ContactPair& p : C.pairs) {
+            const Surface& M = model.surfaces[static_cast<size_t>(p.master)];
+            const Placed P = place_at(model, nullptr, &st, M, 0);
+            int count = 0;
+            double deepest = 0;
+            for (size_t j = 0; j < S.nodes.size(); ++j) {
+                const Vec3 x(model.fe.x0[3 * static_cast<size_t>(S.nodes[j])], model.fe.x0[3 * static_cast<size_t>(S.nodes[j]) + 1],
+                             model.fe.x0[3 * static_cast<size_t>(S.nodes[j]) + 2]);
+                const NodeHit h = node_hit(P, x, S.half_thickness[j], Vec3::Zero());
+                if (h.depth > 0 && h.inside) {
+                    ++count;
+                    deepest = std::max(deepest, h.depth);
+                }
+            }
+            o << "    " << M.name << " (master), "
+              << (p.characteristic >= 0 ? model.characteristics[static_cast<size_t>(p.characteristic)].name
+                                        : std::string("penalty from the slave's material"));
+            if (count > 0) {
+                char b[128];
+                std::snprintf(b, sizeof b, "; %d node(s) start penetrating, the deepest by %.4g m", count, deepest);
+                o << b;
+            }
+            o << "\n";
+        }
+    }
+    return o.str();
+}
+
+}  // namespace occ::solver::contact

@@ -1,0 +1,78 @@
+#pragma once
+// CONTACT.MB_FE: the nodes of an FE surface (the slave) against multibody ellipsoids and planes
+// (the master), a penalty force per node evaluated at every FE cycle (solver/coupling.cpp):
+//   depth     delta = the node's depth in the ellipsoid (point_in_ellipsoid: the ball of the
+//             shell's half thickness around it) or below the plane, minus the INITIAL_TYPE
+//             REMOVE offset;
+//   normal    F_n = max(0, char(delta) + damping (DAMP_COEF_char + DAMP_COEF) d delta/dt):
+//             the characteristic per node (FORCE), or times the node's area (STRESS), or
+//             without one k_node delta (FeSurface::stiffness, the material's penalty);
+//   friction  regularised Coulomb, as CONTACT.MB_MB (contact.hpp);
+//   the node gets F in f_ext, the body -F at the node's place.
+// The surfaces move over the multibody step t -> t + h along BodyPath: the origin on its chord,
+// the rotation at the constant secant rate, the FE cycle at t + s h seeing the pose of s (as the
+// supported nodes do). The bodies take the reactions' mean over the step (impulse / h) during
+// the next multibody step, through the contact hook at every stage: the bodies receive exactly
+// the nodes' impulse, one step late (an extrapolation would overshoot when contact switches).
+// Energy: the work of the forces on the nodes (fe_work, the central-difference quadrature of
+// fe::step) and on the bodies (ContactState::work, the kernel's quadrature) is the contact's.
+// docs/theory-contact.md section 5.
+#include <string>
+#include <vector>
+
+#include "solver/contact/contact.hpp"
+#include "solver/fe/fe.hpp"
+
+namespace occ::solver::contact {
+
+// The bodies' motion over one multibody step of length h, as the FE cycles see it.
+struct BodyPath {
+    const std::vector<Vec3>& pos0;    // origins at t
+    const std::vector<Vec3>& pos1;    // ... at t + h
+    const std::vector<Mat3>& rot0;    // rotations at t
+    const std::vector<Vec3>& omega;   // the secant angular velocity R(t) -> R(t + h)
+    double h;
+};
+
+// Whether the model has CONTACT.MB_FE contacts.
+bool has_fe_contacts(const Model& model);
+
+// Sizes the MB_FE part of the state (init_contacts calls it).
+void init_fe_contacts(const Model& model, ContactState& cs);
+
+// The contact springs stiffen the slave nodes, so they bound the FE step. A node of mass m on
+// elements whose smallest stable step is dt_e (their stiffness k_e = m (2 / dt_e)^2 / 4 as the
+// highest mode sees it) with a contact tangent k and damping c:
+//   omega^2 = 4 / dt_e^2 + k / m,  zeta = c / (2 m omega),  dt = 2 / omega (sqrt(1 + zeta^2) - zeta)
+// (the central difference's bound for a damped oscillator). The characteristic's penalty
+// without CHAR is k = kPenaltyScale m / dt_e^2, a tenth of the element's own stiffness, which
+// follows the element's current (consistent) modulus as the material stiffens: dt falls by
+// 2 / sqrt(4 + 0.1), 1.2 %.
+constexpr double kPenaltyScale = 0.1;
+
+// After fe::init: the bound of every FE model with every slave node touching at its
+// characteristic's initial tangent (the run's constant step starts inside it).
+void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactState& cs);
+
+// The step the contacts allow FE model m: the initial bound and the last multibody step's
+// touching nodes at their tangents (infinity when m has no slave nodes).
+double fe_contact_step(const ContactState& cs, int m);
+
+// The contact forces of FE model m's nodes (all models: m < 0) at the FE cycle of length dt
+// that starts at t + s h: adds them to fe.f_ext (after the caller set f_ext for the cycle) and
+// their reactions' impulse to the bodies' sums. No allocation.
+void fe_contact_forces(const Model& model, const BodyPath& path, double s, double dt, fe::FeState& fe,
+                       ContactState& cs, int m);
+
+// After fe::step of that cycle: the work of its contact forces with the nodes' new velocities.
+void fe_contact_work(const fe::FeState& fe, ContactState& cs, double dt);
+
+// After the FE cycles of the step of length h: the reactions' mean force and torque, held by
+// the bodies over the next multibody step (the contact hook applies them).
+void fe_contact_reactions(ContactState& cs, double h);
+
+// `occusim check`: per MB_FE contact its nodes, and how many start penetrating each master
+// surface and how deep (the initial state: bodies at their initial pose, nodes at x0).
+std::string fe_contact_summary(const Model& model);
+
+}  // namespace occ::solver::contact

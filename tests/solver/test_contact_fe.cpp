@@ -1,0 +1,336 @@
+// CONTACT.MB_FE against independent references: a rigid plate (a body on a translational
+// joint) strikes an FE foam block standing on a fixed base. The block is a column of
+// uniaxial stress (FOAM has no lateral coupling and the plate is frictionless), so the
+// one-dimensional solution from the foam's curve is the reference:
+//   M x'' = -F,  F = A0 |sigma_N(ln(1 - u / L0))|,  x = u + F / (A0 k_s)
+// (x the plate's travel since touching, u the block's crush, sigma_N the nominal stress against
+// log strain of the deck's curve, k_s the contact's STRESS stiffness in series), integrated
+// here with RK4 at a step 20 times finer than the run's. Each tolerance is argued next to it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "solver/contact/contact_fe.hpp"
+#include "solver/hybrid_run.hpp"
+#include "solver/model/summary.hpp"
+#include "support/verification.hpp"
+#include "test_deck_util.hpp"
+
+using namespace occ::solver;
+using occ::solver::testing::model_of;
+
+namespace {
+
+struct Crush {
+    int n = 4;                      // elements per edge of the cube
+    double L = 0.05;                // edge (m)
+    double density = 360;           // the DoTSID arm foam's
+    double mass = 10;               // plate (kg)
+    double v0 = 2;                  // plate speed (m/s)
+    double gap = 5e-4;              // plate above the block at t = 0 (m)
+    double k_s = 1e10;              // contact stress per penetration (Pa/m)
+    // contact stress per penetration rate (Pa s/m): half the critical damping of a top node on its
+    // contact spring (c = 2 sqrt(k_s A m) per node; A / m is the same for every top node). Undamped,
+    // the light top nodes chatter on the stiff springs at about 10 kHz with +-50 % of the force
+    // (measured): the plate's motion averages it out, a force output shows it. Damping, as decks use
+    // it, takes it out; its loss is in the rebound speed, within the tolerance below (measured 1e-4).
+    double damping = 1.5e5;
+    double h = 2e-5;                // multibody step (s)
+    double t_end = 0.08;
+    std::string contact_attrs;      // extra CONTACT.MB_FE attributes
+    std::string chr = "Plate_chr";  // CONTACT_FORCE.CHAR CHAR ("" none: the material's penalty)
+};
+
+// The figure B.3 foam (nominal stress against log strain), as in the FE tests.
+const char* kFoamRows = "-2.0 -16e6\n-1.2 -1.0e6\n-0.6 -0.2e6\n-0.05 -0.1e6\n0 0\n";
+
+std::string crush_deck(const Crush& c) {
+    const fe::BoxMesh mesh = fe::box_mesh(c.n, c.n, c.n, {c.L, c.L, c.L}, {-c.L / 2, -c.L / 2, 0});
+    std::ostringstream o;
+    o.precision(17);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"" << c.t_end << "\" TIME_STEP=\"" << c.h << "\" INT_MTH=\"EULER\"/>\n"
+      << "  <CONTROL_OUTPUT TIME_STEP=\"" << 5 * c.h << "\"/>\n"
+      << occ::solver::testing::function("foam_curve", kFoamRows)
+      << occ::solver::testing::function("contact_stress", "0 0\n1 " + std::to_string(c.k_s) + "\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"Plate_chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"contact_stress\" DAMP_COEF=\"" << c.damping << "\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"Rig\">\n"
+      << "    <BODY.RIGID NAME=\"Base\" MASS=\"1\" INERTIA=\"1e-3 1e-3 1e-3 0 0 0\"/>\n"
+      << "    <JOINT.BRAC NAME=\"Base_jnt\"><CRDSYS_OBJECT_2.MB BODY=\"Base\"/></JOINT.BRAC>\n"
+      << "    <BODY.RIGID NAME=\"Plate\" MASS=\"" << c.mass << "\" INERTIA=\"0.01 0.01 0.01 0 0 0\"/>\n"
+      << "    <ORIENTATION.SUCCESSIVE_ROT NAME=\"Down\" AXIS_1=\"Y\" R1=\"pi/2\"/>\n"
+      << "    <JOINT.TRAN NAME=\"Plate_jnt\"><CRDSYS_OBJECT_1.MB POS=\"0 0 " << c.L + c.gap
+      << "\" ORIENT=\"Down\"/><CRDSYS_OBJECT_2.MB BODY=\"Plate\" ORIENT=\"Down\"/></JOINT.TRAN>\n"
+      << "    <INITIAL.JOINT_VEL JOINT=\"Plate_jnt\" V1=\"" << c.v0 << "\"/>\n"
+      // normal (P2 - P1) x (P3 - P1) = -z: towards the block
+      << "    <SURFACE.PLANE NAME=\"Plate_srf\" BODY=\"Plate\" POINT_1=\"-0.1 -0.1 0\" POINT_2=\"-0.1 0.1 0\" POINT_3=\"0.1 -0.1 0\"/>\n"
+      << "    <FE_MODEL NAME=\"Foam_fem\">\n"
+      << occ_test::box_tables(mesh)
+      << "      <MATERIAL.FOAM NAME=\"Foam_mat\" DENSITY=\"" << c.density << "\" LOAD_FUNC=\"foam_curve\"/>\n"
+      // no bulk viscosity: the reference is elastic (its heat would be 0.2 % of the work at 2 m/s)
+      << "      <PROPERTY.SOLID8 NAME=\"Solid_prp\" BULK_VISC_QUAD=\"0\" BULK_VISC_LIN=\"0\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"Foam_prt\" MATERIAL=\"Foam_mat\" PROPERTY=\"Solid_prp\"/>\n"
+      << "      <GROUP_FE NAME=\"Foam_grp\" PART_LIST=\"Foam_prt\"/>\n"
+      << "      <SUPPORT NAME=\"Base_sup\" BODY=\"Base\" NODE_LIST=\"";
+    for (int j = 0; j <= c.n; ++j)
+        for (int i = 0; i <= c.n; ++i) o << (i || j ? " " : "") << mesh.node(i, j, 0) + 1;
+    o << "\"/>\n    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.MB_FE NAME=\"Crush\" MASTER_SURFACE=\"/Rig/Plate_srf\" SLAVE_SURFACE=\"/Rig/Foam_fem/Foam_grp\" " << c.contact_attrs << ">\n"
+      << (c.chr.empty() ? "" : "    <CONTACT_FORCE.CHAR CHAR=\"" + c.chr + "\"/>\n") << "  </CONTACT.MB_FE>\n"
+      << "  <OUTPUT_CONTACT NAME=\"crush_force\" CONTACT=\"Crush\"/>\n";
+    return o.str();
+}
+
+// The one-dimensional reference: the plate's travel x(t) since touching, until it leaves.
+struct Reference {
+    double x_max = 0, t_max = 0, F_max = 0, v_out = 0, t_out = 0;
+    std::vector<double> t, F;   // the force history
+};
+
+// The mean of F over [t0 - w / 2, t0 + w / 2].
+double window_mean(const std::vector<double>& t, const std::vector<double>& F, double t0, double w) {
+    double sum = 0;
+    int n = 0;
+    for (size_t i = 0; i < t.size(); ++i)
+        if (std::abs(t[i] - t0) <= w / 2) sum += F[i], ++n;
+    return n ? sum / n : 0.0;
+}
+
+Reference one_dimensional(const Crush& c, const FunctionXY& curve) {
+    const double A0 = c.L * c.L;
+    auto force = [&](double u) { return u > 0 ? -A0 * curve(std::log1p(-u / c.L)) : 0.0; };
+    auto crush = [&](double x) {   // u + F(u) / (A0 k_s) = x: increasing in u, bisection
+        if (x <= 0) return 0.0;
+        double lo = 0, hi = std::min(x, 0.999 * c.L);
+        for (int i = 0; i < 60; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            (mid + force(mid) / (A0 * c.k_s) < x ? lo : hi) = mid;
+        }
+        return 0.5 * (lo + hi);
+    };
+    auto acc = [&](double x) { return -force(crush(x)) / c.mass; };
+    Reference r;
+    double x = 0, v = c.v0, t = 0;
+    const double dt = c.h / 20;   // RK4: its error (dt omega)^4 ~ 1e-10 at the contact's stiffest
+    while (t < 1.0) {
+        const double k1x = v, k1v = acc(x);
+        const double k2x = v + 0.5 * dt * k1v, k2v = acc(x + 0.5 * dt * k1x);
+        const double k3x = v + 0.5 * dt * k2v, k3v = acc(x + 0.5 * dt * k2x);
+        const double k4x = v + dt * k3v, k4v = acc(x + dt * k3x);
+        x += dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+        v += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+        t += dt;
+        if (x > r.x_max) r.x_max = x, r.t_max = t;
+        if (x < 0) break;
+        r.t.push_back(t);
+        r.F.push_back(force(crush(x)));
+    }
+    r.F_max = force(crush(r.x_max));
+    r.v_out = -v;
+    r.t_out = t;
+    return r;
+}
+
+int body_index(const Model& m, const std::string& name) {
+    for (size_t i = 0; i < m.bodies.size(); ++i)
+        if (m.bodies[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+struct Measured {
+    double x_max = 0, t_max = 0, F_max = 0, v_out = 0, t_out = 0;
+    double penetration_max = 0;
+    int cycles_max = 0;
+    std::vector<double> t, F;     // the force on the nodes   // the deepest node below the plate
+    bool left = false;
+};
+
+// Steps the deck until the plate has left the block, measuring what Reference predicts.
+Measured run_crush(const Crush& c) {
+    occ_test::HybridRun r(model_of(crush_deck(c), "crush"));
+    const int plate = body_index(r.model, "/Rig/Plate");
+    EXPECT_GE(plate, 0);
+    const double z_touch = c.L;
+    Measured m;
+    const auto steps = static_cast<long>(std::llround(c.t_end / c.h));
+    const FeSurface& S = r.model.fe_surfaces.at(0);
+    for (long i = 0; i < steps && !r.fe.failed; ++i) {
+        m.cycles_max = std::max(m.cycles_max, r.step());
+        const double t = r.mb.time - c.gap / c.v0;   // since touching
+        const double x = z_touch - r.mb.body_pos[static_cast<size_t>(plate)].z();
+        const double F = -r.cs.fe_resultant[0].z();   // the plate pushes the nodes down
+        if (x > m.x_max) m.x_max = x, m.t_max = t;
+        m.F_max = std::max(m.F_max, F);
+        m.t.push_back(t);
+        m.F.push_back(F);
+        for (const std::int32_t n : S.nodes)
+            m.penetration_max = std::max(m.penetration_max, r.fe.x[3 * static_cast<size_t>(n) + 2] - r.mb.body_pos[static_cast<size_t>(plate)].z());
+        if (m.x_max > 0 && x < 0) {
+            m.left = true;
+            m.t_out = t;
+            m.v_out = r.mb.body_vel[static_cast<size_t>(plate)].z();
+            break;
+        }
+    }
+    return m;
+}
+
+}  // namespace
+
+// The plate at 2 m/s crushes the block to about 60 % and is thrown back. Tolerances:
+// - travel, peak force and rebound speed: 1 %. The reference leaves out the block's own
+//   inertia; its kinetic energy is at most 1/2 m_block v0^2 = 0.45 % of the plate's (block
+//   0.045 kg, plate 10 kg), so the plate's energy, and with it the travel through the stiff
+//   end of the curve and the rebound speed, differ by less than that; the force's 1 % also
+//   covers the foam's elastic waves ringing at the contact (rho c v0 = 54 kPa at impact
+//   against a plateau of 100 kPa, damped out by the time of the peak);
+// - the time of the deepest crush: 2 %: it is flat in x there, so the 0.45 % of energy moves it
+//   by about the square root of that relative to the crush's duration;
+// - elastic and frictionless, the plate leaves with its impact speed (energy within 1 %, the
+//   issue's bound, here set by the same 0.45 % of the block's own kinetic energy).
+TEST(ContactMbFe, FoamBlockStruckByARigidPlateFollowsTheOneDimensionalSolution) {
+    const Crush c;
+    const Model model = model_of(crush_deck(c), "crush");
+    const FunctionXY& curve = model.functions.at(0);
+    ASSERT_NE(curve.name.find("foam_curve"), std::string::npos);
+    const Reference ref = one_dimensional(c, curve);
+    const Measured m = run_crush(c);
+    ASSERT_TRUE(m.left) << "the plate did not leave the block within " << c.t_end << " s";
+    const double ex = std::abs(m.x_max - ref.x_max) / ref.x_max;
+    // the force about the deepest crush, averaged over 1 ms: the top nodes ring on the stiff
+    // contact springs (undamped, at about 10 kHz: sqrt(k A / m_node)) around the block's force
+    const double w = 1e-3;
+    const double F_run = window_mean(m.t, m.F, m.t_max, w), F_ref = window_mean(ref.t, ref.F, ref.t_max, w);
+    const double eF = std::abs(F_run - F_ref) / F_ref;
+    const double et = std::abs(m.t_max - ref.t_max) / ref.t_out;
+    const double ev = std::abs(m.v_out - ref.v_out) / ref.v_out;
+    const double eE = std::abs(m.v_out * m.v_out - c.v0 * c.v0) / (c.v0 * c.v0);
+    EXPECT_LT(ex, 0.01) << "travel " << m.x_max << " m, 1-D " << ref.x_max << " m";
+    EXPECT_LT(eF, 0.01) << "force at the deepest crush " << F_run << " N, 1-D " << F_ref << " N (the run's peak " << m.F_max << " N)";
+    EXPECT_LT(et, 0.02) << "deepest at " << m.t_max << " s, 1-D " << ref.t_max << " s";
+    EXPECT_LT(ev, 0.01) << "rebound " << m.v_out << " m/s, 1-D " << ref.v_out << " m/s";
+    EXPECT_LT(eE, 0.01) << "plate energy after / before - 1";
+    EXPECT_GT(ref.x_max / c.L, 0.5) << "the test must crush deep into the curve";
+    const std::string t = occ_test::current_test();
+    occ_test::record(t, "plate travel vs 1-D solution", ex, 0.01, "relative");
+    occ_test::record(t, "contact force at the deepest crush (1 ms mean) vs 1-D", eF, 0.01, "relative");
+    occ_test::record(t, "time of deepest crush vs 1-D (of the contact time)", et, 0.02, "relative");
+    occ_test::record(t, "rebound speed vs 1-D solution", ev, 0.01, "relative");
+    occ_test::record(t, "frictionless elastic contact: plate energy after vs before", eE, 0.01, "relative");
+}
+
+// A 10 m/s impact (a 0.5 kg plate: the block crushes to about 2/3 within 6 ms): the penalty
+// holds the nodes at the depth the characteristic gives for the stress they carry, so no node
+// tunnels through the plate. The mean contact stress at its peak, F_max / A0, needs the depth
+// F_max / (A0 k_s); a node may carry more than the mean while the impact's wave crosses the
+// block and overshoot its static depth (by at most 2 for a step load on an undamped spring):
+// bound 2 F_max / (A0 k_s), and a tenth of an element's edge.
+TEST(ContactMbFe, TenMetresPerSecondImpactPenetrationIsBoundedByTheCharacteristic) {
+    Crush c;
+    c.v0 = 10;
+    c.mass = 0.5;
+    c.h = 5e-6;
+    c.t_end = 0.02;
+    const Measured m = run_crush(c);
+    ASSERT_GT(m.x_max, 0.4 * c.L) << "the impact must crush deep";
+    const double depth = m.F_max / (c.L * c.L * c.k_s);
+    const double ratio = m.penetration_max / depth;
+    EXPECT_LT(ratio, 2.0);
+    EXPECT_LT(m.penetration_max, 0.1 * c.L / c.n);
+    occ_test::record(occ_test::current_test(), "deepest node / (F_max / (A0 k_s))", ratio, 2.0, "-");
+}
+
+namespace {
+
+// A 1 kg rigid ball (an ellipsoid of radius 0.03 m on a free joint) at 5 m/s strikes the top of
+// a free foam block 4 mm off its axis; no gravity, no support: only the contact acts.
+std::string ball_block_deck(double t_end, double h) {
+    const Crush c;
+    const fe::BoxMesh mesh = fe::box_mesh(c.n, c.n, c.n, {c.L, c.L, c.L}, {-c.L / 2, -c.L / 2, 0});
+    std::ostringstream o;
+    o.precision(17);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"" << t_end << "\" TIME_STEP=\"" << h << "\" INT_MTH=\"EULER\"/>\n"
+      << "  <CONTROL_OUTPUT TIME_STEP=\"" << 10 * h << "\"/>\n"
+      << occ::solver::testing::function("foam_curve", kFoamRows)
+      << occ::solver::testing::function("contact_stress", "0 0\n1 1e10\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"Ball_chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"contact_stress\" DAMP_COEF=\"1e5\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n"
+      << "    <BODY.RIGID NAME=\"Ball\" MASS=\"1\" INERTIA=\"3.6e-4 3.6e-4 3.6e-4 0 0 0\"/>\n"
+      << "    <JOINT.FREE NAME=\"Ball_jnt\"><CRDSYS_OBJECT_2.MB BODY=\"Ball\"/></JOINT.FREE>\n"
+      << "    <INITIAL.JOINT_POS JOINT=\"Ball_jnt\" D1=\"0.004\" D3=\"" << c.L + 0.031 << "\"/>\n"
+      << "    <INITIAL.JOINT_VEL JOINT=\"Ball_jnt\" V3=\"-5\"/>\n"
+      << "    <SURFACE.ELLIPSOID NAME=\"Ball_srf\" SEMI_AXIS=\"0.03 0.03 0.03\"><CRDSYS_OBJECT_1.MB BODY=\"Ball\"/></SURFACE.ELLIPSOID>\n"
+      << "    <FE_MODEL NAME=\"Foam_fem\">\n"
+      << occ_test::box_tables(mesh)
+      << "      <MATERIAL.FOAM NAME=\"Foam_mat\" DENSITY=\"" << c.density << "\" LOAD_FUNC=\"foam_curve\"/>\n"
+      << "      <PROPERTY.SOLID8 NAME=\"Solid_prp\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"Foam_prt\" MATERIAL=\"Foam_mat\" PROPERTY=\"Solid_prp\"/>\n"
+      << "      <GROUP_FE NAME=\"Foam_grp\" PART_LIST=\"Foam_prt\"/>\n"
+      << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.MB_FE NAME=\"Hit\" MASTER_SURFACE=\"/S/Ball_srf\" SLAVE_SURFACE=\"/S/Foam_fem/Foam_grp\">\n"
+      << "    <CONTACT_FORCE.CHAR CHAR=\"Ball_chr\"/>\n  </CONTACT.MB_FE>\n"
+      << "  <OUTPUT_CONTACT NAME=\"hit_force\" CONTACT=\"Hit\"/>\n";
+    return o.str();
+}
+
+Vec3 fe_momentum(const Model& model, const fe::FeState& fe) {
+    Vec3 p = Vec3::Zero();
+    for (size_t i = 0; i < model.fe.node_ids.size(); ++i)
+        for (int k = 0; k < 3; ++k) p[k] += model.fe.mass[i] * fe.v[3 * i + k];
+    return p;
+}
+
+}  // namespace
+
+// Momentum: the nodes receive the contact's impulse sum F dt over the FE cycles, the ball the
+// same impulse as the cycles' mean force over the next multibody step, so once the ball has
+// left, ball + block hold the initial momentum to round-off (tolerance 1e-12 of it), although
+// during the contact the ball lags the nodes by one step.
+// Energy: the ball's kinetic energy changes by exactly the contact work the hook integrated on it
+// (the Euler step's trapezoid is exact for a body under a held force: tolerance 1e-9 of the
+// impact energy). So the recorder's balance through simulate() (kinetic + internal + hourglass +
+// contact - external) is the FE model's own balance error (its energies against the work of the
+// forces on its nodes: the one-point foam elements' quadrature, measured 6e-4 of the impact
+// energy) and nothing more: within 1e-4 of the impact energy of it. External work stays 0
+// (the contact's work on the ball and on the nodes is internal) and the contact energy, what
+// its damping and the one-step lag took, is a positive part of the ball's 12.5 J.
+TEST(ContactMbFe, BallStrikingAFreeFoamBlockConservesMomentumAndBalancesEnergy) {
+    const double h = 1e-5, t_end = 0.03, E0 = 0.5 * 1.0 * 25;
+    double fe_balance = 0;
+    {
+        occ_test::HybridRun r(model_of(ball_block_deck(t_end, h), "ball_block"));
+        const Vec3 p0 = 1.0 * Vec3(0, 0, -5);
+        double touched = 0;
+        for (long i = 0; i < std::llround(t_end / h); ++i) {
+            r.step();
+            touched = std::max(touched, r.cs.fe_resultant[0].norm());
+        }
+        ASSERT_GT(touched, 100) << "the ball never struck";
+        EXPECT_LT(r.cs.fe_resultant[0].norm(), 1e-12) << "the ball has not left by the end";
+        const Vec3 p = r.model.bodies[0].mass * r.mb.body_vel[0] + fe_momentum(r.model, r.fe);
+        const double e = (p - p0).norm() / p0.norm();
+        EXPECT_LT(e, 1e-12) << "momentum " << p.transpose() << " of " << p0.transpose();
+        EXPECT_GT(-r.mb.body_vel[0].z(), 0) << "the block must be thrown, not the ball stopped dead";
+        const double dT = 0.5 * r.model.bodies[0].mass * r.mb.body_vel[0].squaredNorm() - E0;
+        const double e_ball = std::abs(dT - r.cs.work) / E0;
+        EXPECT_LT(e_ball, 1e-9) << "ball energy change " << dT << " J, contact work on it " << r.cs.work << " J";
+        fe_balance = std::abs(fe::energies(r.model.fe, r.fe).balance_error());
+        const std::string t = occ_test::current_test();
+        occ_test::record(t, "momentum after the impact vs before", e, 1e-12, "relative");
+        occ_test::record(t, "ball's energy change vs the contact work on it", e_ball, 1e-9, "of the impact energy");
+    }
+    const auto run = occ::solver::testing::run_deck(ball_block_deck(t_end, h), "ball_block");
+    ASSERT_TRUE(run.result.completed) << run.result.message;
+    const std::vector<double> bal = run.file.read_doubles("/energy/balance_error");
+    const std::vector<double> ext = run.file.read_doubles("/energy/external_work");
+    const std::vector<double> con = run.file.read_doubles("/energy/contact");
+    const double beyond = std::abs(std::abs(bal.back()) - fe_balance) / E0;
+    EXPECT_LT(beyond, 1e-4) << "balance " << bal.back() << " J, the FE model's own " << fe_balance << " J";
+    EXPECT_LT(occ::solver::testing::max_abs(ext), 1e-9 * E0) << "contact work leaked into external work";
+    EXPECT_GT(con.back(), 0) << "the damping took nothing";
+    EXPECT_LT(con.back(), E0);
+    occ_test::record(occ_test::current_test(), "energy balance beyond the FE model's own / impact energy", beyond, 1e-4,
+                     "relative");
+}
