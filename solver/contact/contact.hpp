@@ -72,11 +72,12 @@ struct ContactState {
     // Slots of contact c: fe_first[c] + pair x (its slave's node count) + node.
     std::vector<int> fe_first;
     std::vector<NodeSlot> fe_slots;
-    bool fe_started = false;                     // the slots' states are set at the first evaluation
     std::vector<Vec3> fe_resultant;              // per contact: force on its slave nodes, last cycle (N)
     std::vector<std::int32_t> fe_forced_node;    // this cycle's forced nodes and forces (for the work)
     std::vector<Vec3> fe_forced;
     std::vector<std::int8_t> fe_forced_free;     // ... whether the node is free (not prescribed)
+    std::vector<Vec3> fe_forced_v;               // ... the node's velocity before the cycle's step (v(n-1/2))
+    std::vector<std::int8_t> fe_contact_started; // per contact: its slots' states are set (at its first evaluation)
     std::vector<Vec3> fe_impulse, fe_angular_impulse;   // per body: the reactions' impulse over the cycles, and its
                                                  // moment about the centre of gravity
     std::vector<Vec3> fe_force, fe_torque;       // per body: the reactions held over the multibody step

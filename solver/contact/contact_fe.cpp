@@ -182,19 +182,76 @@ double node_step(double m, double dt_e, double k, double c) {
     return 2 / omega * (std::sqrt(1 + zeta * zeta) - zeta);
 }
 
-// Contact tangent and damping of node j of pair `pair` at penetration d (the penalty: from dt_e).
-void node_spring(const Model& model, const Contact& C, const ContactPair& pair, const FeSurface& S, size_t j, double m,
-                 double dt_e, double d, double& k, double& c) {
+// Contact tangent and damping of a node of area A under the characteristic ci (-1: the
+// penalty from dt_e) at penetration d.
+void node_spring(const Model& model, const Contact& C, int ci, double A, double m, double dt_e, double d, double& k,
+                 double& c) {
     c = C.damp_coef;
-    if (pair.characteristic < 0) {
+    if (ci < 0) {
         k = kPenaltyScale * m / (dt_e * dt_e);
         return;
     }
-    const Characteristic& ch = model.characteristics[static_cast<size_t>(pair.characteristic)];
-    const double scale = ch.stress ? S.area[j] : 1.0;
+    const Characteristic& ch = model.characteristics[static_cast<size_t>(ci)];
+    const double scale = ch.stress ? A : 1.0;
     k = scale * tangent(ch, d);
     c += scale * ch.damp_coef;
 }
+
+// A node's contact force at penetration delta > 0 along the unit normal n (pointing where the
+// node is pushed), with the node's velocity relative to the surface v_rel: the characteristic
+// ci (FORCE per node, STRESS x the node's area A; -1 the penalty from the node's mass m and its
+// elements' step dt_e), DAMP_COEF, friction. Commits the slot's history; lowers `dt_bound` to
+// the node's step with its contact spring. Zero when the normal force would pull.
+Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, double delta, const Vec3& n,
+                const Vec3& v_rel, double A, double m, double dt_e, double dt, bool free, double& dt_bound) {
+    const double vn = v_rel.dot(n), rate = -vn;
+    double Fn = C.damp_coef * rate;
+    if (ci >= 0) {
+        const Characteristic& ch = model.characteristics[static_cast<size_t>(ci)];
+        // FE cycles are states, not stages: the history is committed at every one
+        mb::char_commit(ch, slot.history, delta);
+        const double scale = ch.stress ? A : 1.0;
+        Fn += scale * (mb::char_elastic(ch, slot.history, delta) + mb::char_damping(model, ch, rate));
+    } else {
+        Fn += kPenaltyScale * m / (dt_e * dt_e) * delta;   // the element's own stiffness, a tenth of it
+    }
+    if (m > 0 && std::isfinite(dt_e)) {
+        double k_t, c_t;
+        node_spring(model, C, ci, A, m, dt_e, delta, k_t, c_t);
+        dt_bound = std::min(dt_bound, node_step(m, dt_e, k_t, c_t));
+    }
+    if (!(Fn > 0)) return Vec3::Zero();   // never pulls
+    Vec3 F = Fn * n;
+    const Vec3 vt = v_rel - vn * n;
+    const double speed = vt.norm();
+    const double mu = friction_coefficient(model, C, speed);
+    if (mu > 0 && speed > 0) {
+        // Regularised Coulomb acts as a damper of mu F_n / v_eps near sticking, far stiffer than a
+        // light node's explicit step allows (mu F_n dt / (m v_eps) ~ 100): capped at the force
+        // that stops the node's slip within the cycle, m |v_t| / dt, it cannot reverse the slip
+        // (which would make friction do positive work).
+        double Ft = mu * Fn * speed / std::sqrt(speed * speed + kFrictionSlip * kFrictionSlip);
+        if (free && m > 0) Ft = std::min(Ft, m * speed / dt);
+        F -= Ft / speed * vt;
+    }
+    return F;
+}
+
+Vec3 node_v(const fe::FeState& fe, std::int32_t n) {
+    const double* p = fe.v.data() + 3 * static_cast<size_t>(n);
+    return Vec3(p[0], p[1], p[2]);
+}
+
+// Adds F to node n's f_ext and to the cycle's work list.
+void push_force(fe::FeState& fe, ContactState& cs, std::int32_t n, const Vec3& F) {
+    double* f = fe.f_ext.data() + 3 * static_cast<size_t>(n);
+    for (int i = 0; i < 3; ++i) f[i] += F[i];
+    cs.fe_forced_node.push_back(n);
+    cs.fe_forced.push_back(F);
+    cs.fe_forced_free.push_back(fe.prescribed[static_cast<size_t>(n)] ? 0 : 1);
+    cs.fe_forced_v.push_back(node_v(fe, n));
+}
+
 
 }  // namespace
 
@@ -207,14 +264,14 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
     for (const Contact& C : model.contacts) {
         if (C.kind != ContactKind::MbFe) continue;
         const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
-        double& bound = cs.fe_dt_initial[std::min(static_cast<size_t>(S.fe_model), models - 1)];
+        double& bound = cs.fe_dt_initial[static_cast<size_t>(S.fe_model)];
         for (const ContactPair& pair : C.pairs)
             for (size_t j = 0; j < S.nodes.size(); ++j) {
                 const auto n = static_cast<size_t>(S.nodes[j]);
                 const double m = model.fe.mass[n], dt_e = node_element_step(model, fe, S, j);
                 if (fe.prescribed[n] || !(m > 0) || !std::isfinite(dt_e)) continue;   // it does not integrate
                 double k, c;
-                node_spring(model, C, pair, S, j, m, dt_e, 0.0, k, c);
+                node_spring(model, C, pair.characteristic, S.area[j], m, dt_e, 0.0, k, c);
                 bound = std::min(bound, node_step(m, dt_e, k, c));
             }
     }
@@ -246,12 +303,14 @@ void init_fe_contacts(const Model& model, ContactState& cs) {
         cs.fe_first[c + 1] = cs.fe_first[c] + n;
     }
     cs.fe_slots.assign(static_cast<size_t>(cs.fe_first[nc]), NodeSlot{});
-    cs.fe_started = false;
+    cs.fe_contact_started.assign(nc, 0);
     cs.fe_resultant.assign(nc, Vec3::Zero());
     // at most one force per slot and cycle: reserved once, no allocation in the cycles
     cs.fe_forced_node.clear();
     cs.fe_forced.clear();
     cs.fe_forced_free.clear();
+    cs.fe_forced_v.clear();
+    cs.fe_forced_v.reserve(nodes_max);
     cs.fe_forced_node.reserve(nodes_max);
     cs.fe_forced.reserve(nodes_max);
     cs.fe_forced_free.reserve(nodes_max);
@@ -265,7 +324,7 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
     cs.fe_forced_node.clear();
     cs.fe_forced.clear();
     cs.fe_forced_free.clear();
-    const bool start = !cs.fe_started;
+    cs.fe_forced_v.clear();
     for (size_t ci = 0; ci < model.contacts.size(); ++ci) {
         const Contact& C = model.contacts[ci];
         if (C.kind != ContactKind::MbFe) continue;
@@ -273,12 +332,12 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
         if (m >= 0 && S.fe_model != m) continue;
         Vec3& resultant = cs.fe_resultant[ci];
         resultant.setZero();
+        const bool start = !cs.fe_contact_started[ci];   // INITIAL_TYPE at the contact's first evaluation
+        cs.fe_contact_started[ci] = 1;
         const size_t nn = S.nodes.size();
         for (size_t k = 0; k < C.pairs.size(); ++k) {
             const ContactPair& pair = C.pairs[k];
             const Placed M = place_at(model, &path, nullptr, model.surfaces[static_cast<size_t>(pair.master)], s);
-            const Characteristic* ch =
-                pair.characteristic >= 0 ? &model.characteristics[static_cast<size_t>(pair.characteristic)] : nullptr;
             NodeSlot* slots = cs.fe_slots.data() + cs.fe_first[ci] + k * nn;
             for (size_t j = 0; j < nn; ++j) {
                 const std::int32_t node = S.nodes[j];
@@ -288,39 +347,17 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
                 if (start) start_slot(C, h, slot);
                 const double delta = update_slot(h, slot);
                 if (!(delta > 0)) continue;
-                const double* vn_ = fe.v.data() + 3 * static_cast<size_t>(node);
-                const Vec3 v_surface = M.vel + M.omega.cross(h.point - M.pos);
-                const Vec3 v_rel = Vec3(vn_[0], vn_[1], vn_[2]) - v_surface;
-                const double vn = v_rel.dot(h.normal), rate = -vn;
-                const double mass = model.fe.mass[static_cast<size_t>(node)];
-                const double dt_e = node_element_step(model, fe, S, j);
-                double Fn = C.damp_coef * rate;
-                if (ch) {
-                    // FE cycles are states, not stages: the history is committed at every one
-                    mb::char_commit(*ch, slot.history, delta);
-                    const double scale = ch->stress ? S.area[j] : 1.0;
-                    Fn += scale * (mb::char_elastic(*ch, slot.history, delta) + mb::char_damping(model, *ch, rate));
-                } else {
-                    Fn += kPenaltyScale * mass / (dt_e * dt_e) * delta;   // the element's own stiffness, a tenth of it
-                }
-                if (mass > 0 && std::isfinite(dt_e) && !fe.prescribed[static_cast<size_t>(node)]) {
-                    double k_t, c_t;
-                    node_spring(model, C, pair, S, j, mass, dt_e, delta, k_t, c_t);
-                    double& now = cs.fe_dt_now[static_cast<size_t>(S.fe_model)];
-                    now = std::min(now, node_step(mass, dt_e, k_t, c_t));
-                }
-                if (!(Fn > 0)) continue;   // never pulls
-                Vec3 F = Fn * h.normal;
-                const Vec3 vt = v_rel - vn * h.normal;
-                const double speed = vt.norm();
-                const double mu = friction_coefficient(model, C, speed);
-                if (mu > 0) F -= mu * Fn / std::sqrt(speed * speed + kFrictionSlip * kFrictionSlip) * vt;
-                double* f = fe.f_ext.data() + 3 * static_cast<size_t>(node);
-                for (int i = 0; i < 3; ++i) f[i] += F[i];
+                const Vec3 v_rel = node_v(fe, node) - (M.vel + M.omega.cross(h.point - M.pos));
+                const auto n = static_cast<size_t>(node);
+                double& bound = cs.fe_dt_now[static_cast<size_t>(S.fe_model)];
+                double unused = bound;
+                const bool free = !fe.prescribed[n];
+                const Vec3 F = node_force(model, C, pair.characteristic, slot, delta, h.normal, v_rel, S.area[j],
+                                          model.fe.mass[n], node_element_step(model, fe, S, j), dt, free,
+                                          free ? bound : unused);
+                if (F.isZero(0)) continue;
+                push_force(fe, cs, node, F);
                 resultant += F;
-                cs.fe_forced_node.push_back(node);
-                cs.fe_forced.push_back(F);
-                cs.fe_forced_free.push_back(fe.prescribed[static_cast<size_t>(node)] ? 0 : 1);
                 if (M.body >= 0) {   // the reaction, at the node: collinear with the node's force
                     const auto b = static_cast<size_t>(M.body);
                     cs.fe_impulse[b] -= dt * F;
@@ -329,13 +366,12 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
             }
         }
     }
-    cs.fe_started = true;
 }
 
 void fe_contact_work(const fe::FeState& fe, ContactState& cs, double dt) {
     for (size_t i = 0; i < cs.fe_forced_node.size(); ++i) {
-        const double* v = fe.v.data() + 3 * static_cast<size_t>(cs.fe_forced_node[i]);
-        const double w = dt * (cs.fe_forced[i][0] * v[0] + cs.fe_forced[i][1] * v[1] + cs.fe_forced[i][2] * v[2]);
+        // fe::step's quadrature of f_ext's work: the step's mean velocity
+        const double w = 0.5 * dt * cs.fe_forced[i].dot(node_v(fe, cs.fe_forced_node[i]) + cs.fe_forced_v[i]);
         cs.fe_work += w;
         if (cs.fe_forced_free[i]) cs.fe_work_free += w;
     }

@@ -44,11 +44,14 @@ void init_fe_contacts(const Model& model, ContactState& cs);
 // elements whose smallest stable step is dt_e (their stiffness k_e = m (2 / dt_e)^2 / 4 as the
 // highest mode sees it) with a contact tangent k and damping c:
 //   omega^2 = 4 / dt_e^2 + k / m,  zeta = c / (2 m omega),  dt = 2 / omega (sqrt(1 + zeta^2) - zeta)
-// (the central difference's bound for a damped oscillator). The characteristic's penalty
-// without CHAR is k = kPenaltyScale m / dt_e^2, a tenth of the element's own stiffness, which
-// follows the element's current (consistent) modulus as the material stiffens: dt falls by
-// 2 / sqrt(4 + 0.1), 1.2 %.
-constexpr double kPenaltyScale = 0.1;
+// (the central difference's bound for a damped oscillator). The penalty without a
+// characteristic is k = kPenaltyScale m / dt_e^2, the element's own stiffness: a node then
+// penetrates about as far as its element compresses under the same force, and the penalty
+// follows the element's current (consistent) modulus as the material stiffens; the node's
+// step falls by 2 / sqrt(5) (11 %). A tenth of it (LS-DYNA's SOFSCL) lets a foam column
+// struck by a plate take the plate 35 mm into a 50 mm block: the column's elements in series
+// are far softer than one element.
+constexpr double kPenaltyScale = 1.0;
 
 // After fe::init: the bound of every FE model with every slave node touching at its
 // characteristic's initial tangent (the run's constant step starts inside it).

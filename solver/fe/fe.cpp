@@ -383,6 +383,7 @@ void rigid_step(const FeModel& fe, FeState& st, double dt, double& w_ext, int mo
         }
         Vec3& V = st.rigid_v[r];
         Vec3& L = st.rigid_l[r];
+        const Vec3 V_old = V;
         if (!st.mass_damping.empty()) {
             // B.7 with M alpha v, as the nodes (the settling phase: no work bookkeeping).
             const double a = st.mass_damping[static_cast<std::size_t>(re.fe_model)] * dt / 2;
@@ -418,7 +419,7 @@ void rigid_step(const FeModel& fe, FeState& st, double dt, double& w_ext, int mo
         const double a2 = th.squaredNorm(), a = std::sqrt(a2);
         const Vec3 w = (a2 < 1e-8 ? 1 + a2 / 12 : 2 * std::tan(a / 2) / a) / dt * (R0 * th);
         st.rigid_omega[r] = w;
-        if (st.mass_damping.empty()) w_ext += dt * (V.dot(Fe) + w.dot(Me));
+        if (st.mass_damping.empty()) w_ext += dt * (0.5 * (V_old + V).dot(Fe) + w.dot(Me));
         const Mat3 R1 = st.rigid_q[r].toRotationMatrix();
         const Vec3& c1 = st.rigid_c[r];
         for (std::size_t j = 0; j < re.nodes.size(); ++j) {
@@ -488,8 +489,11 @@ void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
             continue;   // settling: no work bookkeeping (the energies restart at TIME_START)
         }
         for (int k = 0; k < 3; ++k) {
+            // the work that changes the mid-step kinetic energy 1/2 m v^2 exactly: f_ext . the
+            // step's mean velocity (v(n-1/2) + v(n+1/2)) / 2 (f . v(n+1/2) alone adds dt^2 f^2 / 2m a step)
+            const double v_old = v[k];
             v[k] += inv * (fe_[k] - fi[k]);   // thesis eq. B.8
-            w_ext += dt * v[k] * fe_[k];
+            w_ext += 0.5 * dt * (v_old + v[k]) * fe_[k];
         }
     }
     if (!st.omega.empty()) {
@@ -506,8 +510,9 @@ void step(const FeModel& fe, const std::vector<FunctionXY>& functions, FeState& 
             const double I = fe.rot_inertia[i];
             if (!(I > 0)) continue;
             for (int k = 0; k < 3; ++k) {
+                const double w_old = w[k];
                 w[k] += dt / I * (me[k] - mi[k]);
-                w_ext += dt * w[k] * me[k];
+                w_ext += 0.5 * dt * (w_old + w[k]) * me[k];
             }
         }
     }

@@ -86,11 +86,20 @@ std::array<std::int32_t, 4> distinct_face(const std::int32_t* n, int count) {
 
 }  // namespace
 
-std::vector<SurfaceSegment> surface_segments(const FeModel& fe, int fe_model, const std::vector<std::int32_t>& nodes) {
-    auto in_set = [&](const std::array<std::int32_t, 4>& f) {
+std::vector<SurfaceSegment> surface_segments(const FeModel& fe, int fe_model, const std::vector<std::int32_t>& nodes,
+                                             const std::vector<std::pair<int, int>>* elements) {
+    auto nodes_in = [&](const std::array<std::int32_t, 4>& f) {
         for (const std::int32_t n : f)
             if (n >= 0 && !std::binary_search(nodes.begin(), nodes.end(), n)) return false;
         return true;
+    };
+    auto in_set = [&](const SurfaceSegment& s) {
+        return elements ? std::binary_search(elements->begin(), elements->end(), std::make_pair(s.block, s.element))
+                        : nodes_in(s.nodes);
+    };
+    auto sorted = [](std::array<std::int32_t, 4> k) {
+        std::sort(k.begin(), k.end());
+        return k;
     };
     std::vector<SurfaceSegment> out;
     // Solid faces keyed by their sorted nodes: a face met twice is between two solids.
@@ -103,15 +112,13 @@ std::vector<SurfaceSegment> surface_segments(const FeModel& fe, int fe_model, co
             const std::int32_t* en = B.nodes.data() + static_cast<std::size_t>(e) * static_cast<std::size_t>(nn);
             auto add_face = [&](const std::array<std::int32_t, 4>& f) {
                 if (f[0] < 0) return;
-                std::array<std::int32_t, 4> key = f;
-                std::sort(key.begin(), key.end());
-                auto [it, fresh] = faces.try_emplace(key, 0, SurfaceSegment{f, static_cast<int>(b), e});
+                auto [it, fresh] = faces.try_emplace(sorted(f), 0, SurfaceSegment{f, static_cast<int>(b), e});
                 ++it->second.first;
                 (void)fresh;
             };
             if (is_sheet(B.formulation)) {
                 SurfaceSegment s{distinct_face(en, nn), static_cast<int>(b), e};
-                if (s.nodes[0] >= 0 && in_set(s.nodes)) out.push_back(s);
+                if (s.nodes[0] >= 0 && in_set(s)) out.push_back(s);
             } else if (B.formulation == Formulation::Tetra4) {
                 for (const auto& lf : kTetraFaces) {
                     const std::int32_t f[3] = {en[lf[0]], en[lf[1]], en[lf[2]]};
@@ -125,9 +132,13 @@ std::vector<SurfaceSegment> surface_segments(const FeModel& fe, int fe_model, co
             }
         }
     }
+    std::vector<std::array<std::int32_t, 4>> sheets;   // the accepted shells' keys
+    for (const SurfaceSegment& s : out) sheets.push_back(sorted(s.nodes));
+    std::sort(sheets.begin(), sheets.end());
     std::vector<SurfaceSegment> free;
     for (const auto& [key, v] : faces)
-        if (v.first == 1 && in_set(v.second.nodes)) free.push_back(v.second);
+        if (v.first == 1 && in_set(v.second) && !std::binary_search(sheets.begin(), sheets.end(), key))
+            free.push_back(v.second);
     // element order (deterministic, and neighbours stay near each other in memory)
     std::sort(free.begin(), free.end(), [](const SurfaceSegment& a, const SurfaceSegment& b) {
         return a.block != b.block ? a.block < b.block : a.element < b.element;

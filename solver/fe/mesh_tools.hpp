@@ -4,6 +4,7 @@
 // property, lumped mass).
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "solver/fe/fe_model.hpp"
@@ -37,13 +38,16 @@ struct SurfaceSegment {
     int block = -1, element = -1;
 };
 
-// The segments of FE model `fe_model` whose nodes are all in `nodes` (sorted): every shell and
-// membrane element (its node order gives the normal; both sides of it are surface), and every
-// free face of its solids, a face no other solid of the model shares (HEXA8 faces as listed in
-// mesh_tools.cpp, outward; a degenerate hexahedron's face with a repeated node is a triangle,
-// one with two repeated nodes is dropped). Faces between two solids are inside the body even
-// when only one of them is in the group (the group's part glued to another part).
-std::vector<SurfaceSegment> surface_segments(const FeModel& fe, int fe_model, const std::vector<std::int32_t>& nodes);
+// The segments of FE model `fe_model`: every shell and membrane element (its node order gives
+// the normal; both sides of it are surface), and every free face of its solids, a face no other
+// solid of the model shares (HEXA8 faces as listed in mesh_tools.cpp, outward; a degenerate
+// hexahedron's face with a repeated node is a triangle, one with two repeated nodes is
+// dropped). Faces between two solids are inside the body even when only one of them is in the
+// group (the group's part glued to another part). With `elements` ((block, element), sorted),
+// of those elements; without, those whose nodes are all in `nodes` (sorted). A solid's face
+// that a shell of the set covers (a skin on a foam) is the shell's: it is not counted twice.
+std::vector<SurfaceSegment> surface_segments(const FeModel& fe, int fe_model, const std::vector<std::int32_t>& nodes,
+                                             const std::vector<std::pair<int, int>>* elements = nullptr);
 
 // A model with one FE model, one block of `formulation` over the mesh, one part, `material`
 // and `property` (node and element ids 1..n), lumped mass from compute_lumped_mass.

@@ -75,7 +75,7 @@ public:
         for (const auto& e : ix_.entries())
             if (e.record->keyword.rfind("SURFACE.", 0) == 0) surface(*e.record);
         for (const Record* c : ix_.children(root))
-            if (c->keyword == "CONTACT.MB_MB" || c->keyword == "CONTACT.MB_FE") contact(*c);
+            if (c->keyword.rfind("CONTACT.", 0) == 0) contact(*c);
         for (const Record* o : ix_.children(root, "OUTPUT_CONTACT")) contact_output(*o);
         return std::move(m_);
     }
@@ -715,6 +715,7 @@ private:
             ix_.fail(r, "FRIC_FUNC", "give FRIC_COEF (a constant) or FRIC_FUNC (a function of the sliding speed), not both");
         C.damp_coef = ix_.real(r, "DAMP_COEF");
         if (r.keyword == "CONTACT.MB_FE") return contact_mb_fe(r, std::move(C));
+        if (r.keyword == "CONTACT.FE_FE") return contact_fe_fe(r, std::move(C));
         const std::vector<int> master = contact_side(r, "MASTER_SURFACE"), slave = contact_side(r, "SLAVE_SURFACE");
         // The characteristic: the contact's own (CONTACT_FORCE.CHAR CHAR), else the master's
         // (CONTACT_TYPE MASTER, the default) or the slave's surface CHAR.
@@ -839,6 +840,53 @@ private:
         m_.contacts.push_back(std::move(C));
     }
 
+    // CONTACT.FE_FE: the slave group's nodes against the master group's segments (one group on
+    // both sides: self contact). The characteristic is the contact's own CHAR, else the
+    // elements' penalty (FE groups carry no CHAR of their own).
+    void contact_fe_fe(const Record& r, Contact C) {
+        C.kind = ContactKind::FeFe;
+        const std::string init = ix_.str(r, "INITIAL_TYPE");
+        C.initial = init == "IGNORE" ? InitialPenetration::Ignore
+                    : init == "REMOVE" ? InitialPenetration::Remove : InitialPenetration::None;
+        const Record* side[2] = {ix_.ref(r, "MASTER_SURFACE"), ix_.ref(r, "SLAVE_SURFACE")};
+        for (int i = 0; i < 2; ++i)
+            if (side[i]->keyword != "GROUP_FE")
+                ix_.fail(r, i ? "SLAVE_SURFACE" : "MASTER_SURFACE",
+                         "needs a GROUP_FE (" + ix_.deck().where(*side[i]) + " is " + side[i]->keyword +
+                             "; a multibody surface against FE nodes is CONTACT.MB_FE)");
+        C.fe_master = fe_surface_index(*side[0]);
+        C.fe_slave = fe_surface_index(*side[1]);
+        C.self = C.fe_master == C.fe_slave;
+        FeSurface& M = m_.fe_surfaces[static_cast<size_t>(C.fe_master)];
+        const FeSurface& S = m_.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+        if (M.segments.empty())
+            ix_.fail(r, "MASTER_SURFACE", "GROUP_FE \"" + M.name + "\" has no segments (no shell or membrane and no free "
+                                          "solid face all of whose nodes are in it): a master needs a surface");
+        if (M.fe_model != S.fe_model)
+            ix_.fail(r, "SLAVE_SURFACE", "\"" + S.name + "\" and \"" + M.name + "\" are in two FE models: FE models in "
+                                         "contact must share one time step, which is not built yet; put both parts in "
+                                         "one FE_MODEL");
+        if (const int turned = orient_sheets(ix_, m_, *side[0], M); turned > 0)
+            warn(r, "MASTER_SURFACE", std::to_string(turned) + " shell segment(s) of GROUP_FE \"" + M.name +
+                                          "\" were turned to agree with their neighbours (their node order differs)");
+        const ContactForce f = contact_force_char(r);
+        if (f.type == "COMBINED")
+            ix_.fail(*f.record, "CONTACT_TYPE", "COMBINED is built for CONTACT.MB_MB only: give the contact its own CHAR, "
+                                                "or none (a penalty from the FE elements' own stiffness)");
+        C.characteristic = f.own;
+        const bool stress = f.own >= 0 && m_.characteristics[static_cast<size_t>(f.own)].stress;
+        for (size_t i = 0; i < S.nodes.size(); ++i)
+            if (stress ? !(S.area[i] > 0) : (f.own < 0 && !S.deformable[i]))
+                ix_.fail(r, "SLAVE_SURFACE",
+                         "node " + std::to_string(m_.fe.node_ids[static_cast<size_t>(S.nodes[i])]) + " of GROUP_FE \"" +
+                             S.name + "\" " + (stress ? "has no contact area, which a STRESS characteristic needs"
+                                                     : "has no stiffness of its own for a penalty (on no segment, or only "
+                                                       "on rigid or NULL elements)") +
+                             ": give the contact a FORCE characteristic (<CONTACT_FORCE.CHAR CHAR=\"...\"/>)");
+        contact_index_[&r] = static_cast<int>(m_.contacts.size());
+        m_.contacts.push_back(std::move(C));
+    }
+
     int fe_surface_index(const Record& g) {
         if (auto it = fe_surface_index_.find(&g); it != fe_surface_index_.end()) return it->second;
         const int i = static_cast<int>(m_.fe_surfaces.size());
@@ -905,8 +953,8 @@ private:
         o.name = r.name();
         o.loc = r.loc;
         const Record* c = ix_.ref(r, "CONTACT");
-        if (c->keyword != "CONTACT.MB_MB" && c->keyword != "CONTACT.MB_FE")
-            ix_.fail(r, "CONTACT", "needs a CONTACT.MB_MB or CONTACT.MB_FE (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
+        if (c->keyword.rfind("CONTACT.", 0) != 0)
+            ix_.fail(r, "CONTACT", "needs a CONTACT.MB_MB, MB_FE or FE_FE (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
         o.contact = contact_index_.at(c);
         const std::string filter = ix_.str(r, "FILTER");
         o.filter = filter == "NONE" ? "" : filter;

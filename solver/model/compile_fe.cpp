@@ -91,7 +91,7 @@ class FeCompiler {
 public:
     FeCompiler(const DeckIndex& ix, Model& m, const FeCompileMaps& maps) : ix_(ix), m_(m), maps_(maps), fe_(m.fe) {}
 
-    FeGroups groups() const { return FeGroups{group_nodes_, group_model_}; }
+    FeGroups groups() const { return FeGroups{group_nodes_, group_model_, group_listed_, group_elements_}; }
 
     void run() {
         const Record& root = ix_.deck().root;
@@ -412,6 +412,8 @@ private:
 
     void group(const Record& g, int mi, const ModelNames& names) {
         std::vector<int> nodes = node_list(g, mi, names);
+        group_listed_[&g] = nodes;
+        std::vector<std::pair<int, int>>& elements = group_elements_[&g];
         bool all = false;
         if (g.find("ELEMENT_LIST")) {
             for (long id : parse_ids(ix_.str(g, "ELEMENT_LIST"), all)) {
@@ -422,16 +424,27 @@ private:
                 const fe::ElementBlock& b = fe_.blocks[static_cast<size_t>(it->second)];
                 const int nn = fe::nodes_per_element(b.formulation), e = names.element_index.at(id);
                 for (int k = 0; k < nn; ++k) nodes.push_back(b.nodes[static_cast<size_t>(e * nn + k)]);
+                elements.emplace_back(it->second, e);
             }
             if (all)
-                for (const auto& b : fe_.blocks)
-                    if (fe_.parts[static_cast<size_t>(b.part)].fe_model == mi) nodes.insert(nodes.end(), b.nodes.begin(), b.nodes.end());
+                for (size_t bi = 0; bi < fe_.blocks.size(); ++bi) {
+                    const auto& b = fe_.blocks[bi];
+                    if (fe_.parts[static_cast<size_t>(b.part)].fe_model != mi) continue;
+                    nodes.insert(nodes.end(), b.nodes.begin(), b.nodes.end());
+                    for (int e = 0; e < b.count; ++e) elements.emplace_back(static_cast<int>(bi), e);
+                }
         }
         for (const Record* p : ix_.refs(g, "PART_LIST")) {
             const int pi = part_index(*p);
-            for (const auto& b : fe_.blocks)
-                if (b.part == pi) nodes.insert(nodes.end(), b.nodes.begin(), b.nodes.end());
+            for (size_t bi = 0; bi < fe_.blocks.size(); ++bi) {
+                const auto& b = fe_.blocks[bi];
+                if (b.part != pi) continue;
+                nodes.insert(nodes.end(), b.nodes.begin(), b.nodes.end());
+                for (int e = 0; e < b.count; ++e) elements.emplace_back(static_cast<int>(bi), e);
+            }
         }
+        std::sort(elements.begin(), elements.end());
+        elements.erase(std::unique(elements.begin(), elements.end()), elements.end());
         std::sort(nodes.begin(), nodes.end());
         nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
         if (nodes.empty()) ix_.fail(g, "", "the group has no nodes");
@@ -829,8 +842,9 @@ private:
     std::vector<std::string> property_keyword_;
     std::vector<const Record*> part_record_;
     std::map<std::pair<int, int>, int> block_of_;
-    std::unordered_map<const Record*, std::vector<int>> group_nodes_;
+    std::unordered_map<const Record*, std::vector<int>> group_nodes_, group_listed_;
     std::unordered_map<const Record*, int> group_model_;
+    std::unordered_map<const Record*, std::vector<std::pair<int, int>>> group_elements_;
     std::unordered_map<int, int> support_of_;
 };
 
@@ -850,9 +864,11 @@ FeSurface fe_surface(const DeckIndex& ix, const Model& m, const FeGroups& groups
     const std::vector<int>& gn = groups.nodes.at(&g);
     S.fe_model = groups.model.at(&g);
     const std::vector<std::int32_t> group_nodes(gn.begin(), gn.end());
-    const std::vector<fe::SurfaceSegment> segs = fe::surface_segments(F, S.fe_model, group_nodes);
+    const std::vector<std::pair<int, int>>& elements = groups.elements.at(&g);
+    const std::vector<fe::SurfaceSegment> segs =
+        fe::surface_segments(F, S.fe_model, group_nodes, elements.empty() ? nullptr : &elements);
     std::vector<std::int32_t> nodes;
-    if (g.find("NODE_LIST")) nodes = group_nodes;   // the user's nodes, every one
+    for (const int n : groups.listed.at(&g)) nodes.push_back(n);   // the user's NODE_LIST, every node
     for (const fe::SurfaceSegment& s : segs) {
         S.segments.push_back(s.nodes);
         for (const std::int32_t n : s.nodes)
@@ -896,6 +912,22 @@ FeSurface fe_surface(const DeckIndex& ix, const Model& m, const FeGroups& groups
                 S.half_thickness[j] = std::max(S.half_thickness[j], 0.5 * F.properties[static_cast<size_t>(P.property)].thickness);
         }
     }
+    for (const fe::SurfaceSegment& s : segs) {
+        std::array<std::int32_t, 4> sl{-1, -1, -1, -1};
+        double t = 0;
+        for (int i = 0; i < 4; ++i)
+            if (s.nodes[static_cast<size_t>(i)] >= 0) {
+                sl[static_cast<size_t>(i)] = static_cast<std::int32_t>(slot(s.nodes[static_cast<size_t>(i)]));
+            }
+        const fe::ElementBlock& B = F.blocks[static_cast<size_t>(s.block)];
+        if (B.formulation == fe::Formulation::Shell3 || B.formulation == fe::Formulation::Shell4 ||
+            B.formulation == fe::Formulation::Membrane3 || B.formulation == fe::Formulation::Membrane4)
+            t = 0.5 * F.properties[static_cast<size_t>(F.parts[static_cast<size_t>(B.part)].property)].thickness;
+        S.segment_slots.push_back(sl);
+        S.segment_block.push_back(s.block);
+        S.segment_element.push_back(s.element);
+        S.segment_half_thickness.push_back(t);
+    }
     S.elem_first.assign(1, 0);
     for (auto& e : elems) {
         std::sort(e.begin(), e.end());
@@ -910,5 +942,67 @@ FeSurface fe_surface(const DeckIndex& ix, const Model& m, const FeGroups& groups
 }
 
 const std::vector<std::string>& compiled_fe_keywords() { return kFeKeywords; }
+
+int orient_sheets(const DeckIndex& ix, const Model& m, const Record& g, FeSurface& S) {
+    const size_t n = S.segments.size();
+    // edge (a < b) -> the sheet segments using it, with +1 when they go a -> b
+    std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::pair<size_t, int>>> edges;
+    auto corners = [&](size_t s) { return S.segments[s][3] < 0 ? 3 : 4; };
+    for (size_t s = 0; s < n; ++s) {
+        if (!(S.segment_half_thickness[s] > 0)) continue;
+        const int k = corners(s);
+        for (int i = 0; i < k; ++i) {
+            const std::int32_t a = S.segments[s][static_cast<size_t>(i)], b = S.segments[s][static_cast<size_t>((i + 1) % k)];
+            edges[{std::min(a, b), std::max(a, b)}].emplace_back(s, a < b ? 1 : -1);
+        }
+    }
+    std::vector<int> o(n, 0);   // +1 keep, -1 turn, 0 not reached
+    int turned = 0;
+    for (size_t start = 0; start < n; ++start) {
+        if (o[start] != 0 || !(S.segment_half_thickness[start] > 0)) continue;
+        o[start] = 1;
+        std::vector<size_t> stack{start};
+        while (!stack.empty()) {
+            const size_t s = stack.back();
+            stack.pop_back();
+            const int k = corners(s);
+            for (int i = 0; i < k; ++i) {
+                const std::int32_t a = S.segments[s][static_cast<size_t>(i)], b = S.segments[s][static_cast<size_t>((i + 1) % k)];
+                const auto& users = edges[{std::min(a, b), std::max(a, b)}];
+                if (users.size() != 2) continue;   // a free edge, or a junction of three sheets: no constraint
+                const int dir_s = a < b ? 1 : -1;
+                for (const auto& [t, dir_t] : users) {
+                    if (t == s) continue;
+                    // agreeing neighbours go along their shared edge in opposite directions
+                    const int want = -dir_s * o[s] * dir_t;
+                    if (o[t] == 0) {
+                        o[t] = want;
+                        stack.push_back(t);
+                    } else if (o[t] != want) {
+                        const fe::ElementBlock& B = m.fe.blocks[static_cast<size_t>(S.segment_block[t])];
+                        ix.fail(g, "", "its shells cannot be oriented: going round the sheet through element " +
+                                           std::to_string(B.ids[static_cast<size_t>(S.segment_element[t])]) +
+                                           " turns its normal over (a Moebius strip); a contact surface needs a front "
+                                           "and a back");
+                    }
+                }
+            }
+        }
+    }
+    for (size_t s = 0; s < n; ++s) {
+        if (o[s] != -1) continue;
+        ++turned;
+        auto& seg = S.segments[s];
+        auto& sl = S.segment_slots[s];
+        if (seg[3] < 0) {
+            std::swap(seg[1], seg[2]);
+            std::swap(sl[1], sl[2]);
+        } else {
+            std::swap(seg[1], seg[3]);
+            std::swap(sl[1], sl[3]);
+        }
+    }
+    return turned;
+}
 
 }  // namespace occ::solver

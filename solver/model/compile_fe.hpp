@@ -23,6 +23,9 @@ struct FeCompileMaps {
 struct FeGroups {
     std::unordered_map<const parser::Record*, std::vector<int>> nodes;
     std::unordered_map<const parser::Record*, int> model;
+    std::unordered_map<const parser::Record*, std::vector<int>> listed;   // its NODE_LIST's own nodes
+    std::unordered_map<const parser::Record*, std::vector<std::pair<int, int>>> elements;   // (block, element), sorted:
+                                                                           // its ELEMENT_LIST's and PART_LIST's
 };
 
 FeGroups compile_fe(const parser::DeckIndex& index, Model& model, const FeCompileMaps& maps);
@@ -32,6 +35,12 @@ FeGroups compile_fe(const parser::DeckIndex& index, Model& model, const FeCompil
 // elements of its segments. Throws DeckError (at the group's line) for a group without nodes.
 FeSurface fe_surface(const parser::DeckIndex& index, const Model& model, const FeGroups& groups,
                      const parser::Record& group);
+
+// Turns the shell and membrane segments of `S` so that neighbours (sharing an edge) agree,
+// each connected sheet keeping the orientation of its first segment, and returns how many it
+// turned. A sheet that cannot be oriented (a Moebius strip: going round it turns its normal)
+// throws DeckError at the group's line, naming an element. Solid faces are outward already.
+int orient_sheets(const parser::DeckIndex& index, const Model& model, const parser::Record& group, FeSurface& S);
 
 // Keywords compile_fe turns into Model data.
 const std::vector<std::string>& compiled_fe_keywords();

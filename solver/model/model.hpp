@@ -262,6 +262,11 @@ struct FeSurface {
     // their current stable steps give the node's penalty stiffness and its contact step bound
     std::vector<std::int32_t> elem_first, elem_block, elem_index;
     std::vector<std::int8_t> deformable;              // per node: 1 when one of its elements has stress and mass
+    // per segment: its nodes' entries in `nodes` (-1 for a triangle's fourth), its element, and
+    // half its thickness (shells and membranes: two-sided; 0: a solid's face, one-sided)
+    std::vector<std::array<std::int32_t, 4>> segment_slots;
+    std::vector<std::int32_t> segment_block, segment_element;
+    std::vector<double> segment_half_thickness;
     parser::SourceLoc loc;
 };
 
@@ -274,7 +279,9 @@ struct ContactPair {
     int master = -1, slave = -1;  // indices into Model::surfaces
     int characteristic = -1;      // a CHARACTERISTIC.CONTACT
 };
-enum class ContactKind { MbMb, MbFe };
+// CONTACT.FE_FE: every node of the slave FE surface against the segments of the master
+// (pairs empty; self contact when both are one group: a node never against its own segments).
+enum class ContactKind { MbMb, MbFe, FeFe };
 // INITIAL_TYPE: what a pair that penetrates at TIME_START does. None: it is pushed apart
 // (contact from the start); Ignore: it is left out until it has separated once; Remove: its
 // initial penetration is an offset subtracted from its penetration, which shrinks to the least
@@ -284,7 +291,10 @@ struct Contact {
     std::string name;
     ContactKind kind = ContactKind::MbMb;
     std::vector<ContactPair> pairs;
-    int fe_slave = -1;            // MbFe: index into Model::fe_surfaces
+    int fe_slave = -1;            // MbFe, FeFe: index into Model::fe_surfaces
+    int fe_master = -1;           // FeFe
+    bool self = false;            // FeFe: master and slave are one surface
+    int characteristic = -1;      // FeFe: CONTACT_FORCE.CHAR CHAR, -1 the elements' penalty
     InitialPenetration initial = InitialPenetration::None;
     double friction = 0;          // FRIC_COEF
     int friction_function = -1;   // FRIC_FUNC: coefficient against sliding speed; -1 none

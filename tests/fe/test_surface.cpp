@@ -2,6 +2,7 @@
 // once and oriented outward, and none of the faces between two solids.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 
 #include "solver/fe/mesh_tools.hpp"
@@ -60,4 +61,33 @@ TEST(SurfaceSegments, FreeFacesOfATetrahedralSplitAreOutwardAndClosed) {
     EXPECT_EQ(segs.size(), 2u * 2 * (2 * 2 + 2 * 1 + 2 * 1));   // each square face split in two triangles
     for (const SurfaceSegment& s : segs) EXPECT_LT(s.nodes[3], 0);
     expect_closed_outward(segs, m.x, Vec3(0.1, 0.1, 0.05), 2 * (0.04 + 0.02 + 0.02));
+}
+
+// A skin of shells on a foam's top face: a group of the foam alone has the foam's faces (the
+// skin is another part's); with the skin, the top is the skin's shells, counted once.
+TEST(SurfaceSegments, ASkinOnASolidIsCountedOnceAndOnlyInItsGroup) {
+    const BoxMesh m = box_mesh(2, 2, 1, {0.2, 0.2, 0.1});
+    FeModel fe = single_block_model(m.x, m.hexa, Formulation::Solid8Reduced, Material{}, Property{});
+    ElementBlock skin;
+    skin.formulation = Formulation::Shell4;
+    skin.part = 0;
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i)
+            for (const int n : {m.node(i, j, 1), m.node(i + 1, j, 1), m.node(i + 1, j + 1, 1), m.node(i, j + 1, 1)})
+                skin.nodes.push_back(n);
+    skin.count = 4;
+    fe.blocks.push_back(skin);
+    std::vector<std::int32_t> all(static_cast<size_t>(m.node_count()));
+    std::iota(all.begin(), all.end(), 0);
+    std::vector<std::pair<int, int>> foam, both;
+    for (int e = 0; e < 4; ++e) foam.emplace_back(0, e);
+    both = foam;
+    for (int e = 0; e < 4; ++e) both.emplace_back(1, e);
+    const std::vector<SurfaceSegment> a = surface_segments(fe, 0, all, &foam);
+    const std::vector<SurfaceSegment> b = surface_segments(fe, 0, all, &both);
+    const size_t faces = 2 * (2 * 2 + 2 * 1 + 2 * 1);
+    EXPECT_EQ(a.size(), faces);
+    EXPECT_EQ(b.size(), faces);
+    EXPECT_EQ(std::count_if(a.begin(), a.end(), [](const SurfaceSegment& s) { return s.block == 1; }), 0);
+    EXPECT_EQ(std::count_if(b.begin(), b.end(), [](const SurfaceSegment& s) { return s.block == 1; }), 4);
 }

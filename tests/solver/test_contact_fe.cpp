@@ -15,7 +15,6 @@
 
 #include "solver/contact/contact_fe.hpp"
 #include "solver/hybrid_run.hpp"
-#include "solver/model/summary.hpp"
 #include "support/verification.hpp"
 #include "test_deck_util.hpp"
 
@@ -292,8 +291,8 @@ Vec3 fe_momentum(const Model& model, const fe::FeState& fe) {
 // (the Euler step's trapezoid is exact for a body under a held force: tolerance 1e-9 of the
 // impact energy). So the recorder's balance through simulate() (kinetic + internal + hourglass +
 // contact - external) is the FE model's own balance error (its energies against the work of the
-// forces on its nodes: the one-point foam elements' quadrature, measured 6e-4 of the impact
-// energy) and nothing more: within 1e-4 of the impact energy of it. External work stays 0
+// forces on its nodes, the elements' quadrature: measured 1e-5 of the impact energy) and
+// nothing more: the two agree within 1e-4 of the impact energy, signed. External work stays 0
 // (the contact's work on the ball and on the nodes is internal) and the contact energy, what
 // its damping and the one-step lag took, is a positive part of the ball's 12.5 J.
 TEST(ContactMbFe, BallStrikingAFreeFoamBlockConservesMomentumAndBalancesEnergy) {
@@ -316,7 +315,7 @@ TEST(ContactMbFe, BallStrikingAFreeFoamBlockConservesMomentumAndBalancesEnergy) 
         const double dT = 0.5 * r.model.bodies[0].mass * r.mb.body_vel[0].squaredNorm() - E0;
         const double e_ball = std::abs(dT - r.cs.work) / E0;
         EXPECT_LT(e_ball, 1e-9) << "ball energy change " << dT << " J, contact work on it " << r.cs.work << " J";
-        fe_balance = std::abs(fe::energies(r.model.fe, r.fe).balance_error());
+        fe_balance = fe::energies(r.model.fe, r.fe).balance_error();
         const std::string t = occ_test::current_test();
         occ_test::record(t, "momentum after the impact vs before", e, 1e-12, "relative");
         occ_test::record(t, "ball's energy change vs the contact work on it", e_ball, 1e-9, "of the impact energy");
@@ -326,11 +325,34 @@ TEST(ContactMbFe, BallStrikingAFreeFoamBlockConservesMomentumAndBalancesEnergy) 
     const std::vector<double> bal = run.file.read_doubles("/energy/balance_error");
     const std::vector<double> ext = run.file.read_doubles("/energy/external_work");
     const std::vector<double> con = run.file.read_doubles("/energy/contact");
-    const double beyond = std::abs(std::abs(bal.back()) - fe_balance) / E0;
+    const double beyond = std::abs(bal.back() - fe_balance) / E0;
     EXPECT_LT(beyond, 1e-4) << "balance " << bal.back() << " J, the FE model's own " << fe_balance << " J";
     EXPECT_LT(occ::solver::testing::max_abs(ext), 1e-9 * E0) << "contact work leaked into external work";
     EXPECT_GT(con.back(), 0) << "the damping took nothing";
     EXPECT_LT(con.back(), E0);
     occ_test::record(occ_test::current_test(), "energy balance beyond the FE model's own / impact energy", beyond, 1e-4,
                      "relative");
+}
+
+// Without a characteristic the contact is the penalty k = m / dt_e^2, the node's own element
+// stiffness (contact_fe.hpp): a node penetrates about as far as its element compresses under
+// the same force, so no node goes deeper than one element's share of the crush (x_max / n,
+// the column's n elements in series), and the plate's travel exceeds the stiff contact's 1-D
+// solution by no more than that penetration. Elastic and undamped, the plate leaves with its
+// impact speed (energy within the 1 %).
+TEST(ContactMbFe, PenaltyFromTheElementsHoldsThePlate) {
+    Crush c;
+    c.chr = "";
+    const Model model = model_of(crush_deck(c), "crush");
+    const Reference ref = one_dimensional(c, model.functions.at(0));
+    const Measured m = run_crush(c);
+    ASSERT_TRUE(m.left) << "the plate did not leave the block";
+    const double share = m.x_max / c.n;
+    EXPECT_LT(m.penetration_max, share) << "deepest node " << m.penetration_max << " m";
+    EXPECT_LT(std::abs(m.x_max - ref.x_max), m.penetration_max) << "travel " << m.x_max << " m, 1-D " << ref.x_max << " m";
+    const double eE = std::abs(m.v_out * m.v_out - c.v0 * c.v0) / (c.v0 * c.v0);
+    EXPECT_LT(eE, 0.01);
+    const std::string t = occ_test::current_test();
+    occ_test::record(t, "deepest node / one element's share of the crush", m.penetration_max / share, 1, "-");
+    occ_test::record(t, "plate energy after vs before", eE, 0.01, "relative");
 }
