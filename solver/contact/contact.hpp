@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "solver/contact/geometry.hpp"
+#include "solver/contact/search.hpp"
 #include "solver/mb/characteristic.hpp"
 #include "solver/mb/multibody.hpp"
 #include "solver/mb/mb_state.hpp"
@@ -49,6 +50,7 @@ struct NodeSlot {
     Vec3 guess = Vec3::Zero();     // last normal (ellipsoids: the warm start)
     double offset = 0;             // INITIAL_TYPE REMOVE: the initial depth still subtracted
     std::int8_t state = 0;         // NodeSlotState (contact_fe.cpp)
+    std::int32_t segment = -1;     // FE_FE: the master segment it touches
 };
 
 struct ContactState {
@@ -69,7 +71,7 @@ struct ContactState {
     std::vector<Vec3> load_force, load_torque;   // per body, this evaluation (about the centre of gravity)
     std::vector<Vec3> first_force, first_torque;   // Euler: the first evaluation's, held over the step
     // ---- CONTACT.MB_FE (contact_fe.hpp), evaluated at the FE cycles ----
-    // Slots of contact c: fe_first[c] + pair x (its slave's node count) + node.
+    // Slots of contact c: fe_first[c] + pair x (its slave's node count) + node (FE_FE: + node).
     std::vector<int> fe_first;
     std::vector<NodeSlot> fe_slots;
     std::vector<Vec3> fe_resultant;              // per contact: force on its slave nodes, last cycle (N)
@@ -78,6 +80,8 @@ struct ContactState {
     std::vector<std::int8_t> fe_forced_free;     // ... whether the node is free (not prescribed)
     std::vector<Vec3> fe_forced_v;               // ... the node's velocity before the cycle's step (v(n-1/2))
     std::vector<std::int8_t> fe_contact_started; // per contact: its slots' states are set (at its first evaluation)
+    std::vector<BucketSearch> fe_search;         // per contact: CONTACT.FE_FE's search (built at its first evaluation)
+    std::vector<Vec3> fe_node_normal;            // scratch: the slave surface's node normals (self contact)
     std::vector<Vec3> fe_impulse, fe_angular_impulse;   // per body: the reactions' impulse over the cycles, and its
                                                  // moment about the centre of gravity
     std::vector<Vec3> fe_force, fe_torque;       // per body: the reactions held over the multibody step

@@ -253,6 +253,122 @@ void push_force(fe::FeState& fe, ContactState& cs, std::int32_t n, const Vec3& F
 }
 
 
+// The smallest current stable step of a master segment's element.
+double segment_step(const Model& model, const fe::FeState& fe, const FeSurface& M, size_t si) {
+    const auto b = static_cast<size_t>(M.segment_block[si]);
+    const int e = M.segment_element[si];
+    return fe::scaled_step(model.fe.blocks[b], e, fe.blocks[b].dt_crit[static_cast<size_t>(e)]);
+}
+
+// CONTACT.FE_FE at one cycle: every slave node against the master segments its search found.
+// A node takes the segment it penetrates least deeply among those it projects into (the
+// nearest surface: near an edge it penetrates two), within the search's capture depth; a
+// shell segment is two-sided (the node is pushed back to the side it is on), a solid's face
+// one-sided. A solid's node only against segments that face it (its own surface's normal
+// there opposes the push); in self contact never against its own. The reaction -F goes to the segment's
+// nodes by the projection's weights, so momentum is exchanged exactly.
+void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeState& fe, ContactState& cs) {
+    const Contact& C = model.contacts[ci];
+    const FeSurface& M = model.fe_surfaces[static_cast<size_t>(C.fe_master)];
+    const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+    BucketSearch& search = cs.fe_search[ci];
+    if (start) {   // allocates once, at the contact's first evaluation
+        SurfaceMesh mesh;
+        mesh.segments = M.segments;
+        mesh.nodes = M.nodes;
+        search.init(mesh, S.nodes, C.self, SearchParams{}, fe.x.data());
+    } else {
+        search.update(fe.x.data());
+    }
+    const double capture = search.params().depth;
+    {   // the slave surface's node normals (area-weighted; only their direction matters)
+        std::fill(cs.fe_node_normal.begin(), cs.fe_node_normal.begin() + static_cast<std::ptrdiff_t>(S.nodes.size()), Vec3::Zero());
+        for (size_t si = 0; si < S.segments.size(); ++si) {
+            const auto& g = S.segments[si];
+            const Vec3 a = g[3] < 0 ? Vec3((node_x(fe, g[1]) - node_x(fe, g[0])).cross(node_x(fe, g[2]) - node_x(fe, g[0])))
+                                    : Vec3((node_x(fe, g[2]) - node_x(fe, g[0])).cross(node_x(fe, g[3]) - node_x(fe, g[1])));
+            for (const std::int32_t sl : S.segment_slots[si])
+                if (sl >= 0) cs.fe_node_normal[static_cast<size_t>(sl)] += a;
+        }
+    }
+    Vec3& resultant = cs.fe_resultant[ci];
+    NodeSlot* slots = cs.fe_slots.data() + cs.fe_first[ci];
+    double& bound = cs.fe_dt_now[static_cast<size_t>(S.fe_model)];
+    for (size_t j = 0; j < S.nodes.size(); ++j) {
+        const std::int32_t node = S.nodes[j];
+        const Vec3 x = node_x(fe, node);
+        NodeSlot& slot = slots[j];
+        // x(n-1) = x(n) - dt v(n-1/2): where the node came from (the previous cycle's length is
+        // this one's, or close to it)
+        const Vec3 x_prev = x - dt * node_v(fe, node);
+        const bool touching = slot.state == kTouching && slot.segment >= 0;
+        int best = -1;
+        SegmentHit best_hit;
+        Vec3 best_normal = Vec3::Zero();
+        double best_depth = 0, best_align = -2;
+        for (const std::int32_t si : search.candidates(static_cast<int>(j))) {
+            const auto s = static_cast<size_t>(si);
+            const SegmentHit hit = node_segment(fe.x.data(), M.segments[s], x);
+            if (!hit.inside) continue;
+            const double r = S.half_thickness[j] + M.segment_half_thickness[s];
+            const bool two_sided = M.segment_half_thickness[s] > 0;
+            // a shell pushes the node back to the side it touches from (kept while touching)
+            const bool back = two_sided && (touching && si == slot.segment ? slot.guess.dot(hit.normal) < 0 : hit.gap < 0);
+            const Vec3 n = back ? Vec3(-hit.normal) : hit.normal;
+            const double depth = r - (back ? -hit.gap : hit.gap);
+            if (!(depth > 0) || depth > capture + r) continue;
+            // Only segments that face the node: the push opposes the node's own outward normal
+            // (a solid's surface node; a shell's node has two sides). Without it a node on the
+            // plane of a side face (two blocks' edges aligned) would be pushed sideways, and in
+            // self contact a node would push off its own surface's neighbours.
+            if (!(S.half_thickness[j] > 0) && !(cs.fe_node_normal[j].dot(n) < 0)) continue;
+            if (touching) {
+                // stay on the segment it touches; across an edge, the one whose normal turns least
+                const double align = si == slot.segment ? 2.0 : n.dot(slot.guess);
+                if (align <= best_align) continue;
+                best_align = align;
+            } else {
+                // a new contact only with a segment the node was in front of, within its bounds,
+                // at the previous cycle: a node on the plane of a side face (two blocks' edges
+                // aligned) is not pushed sideways out of the face it went through
+                const SegmentHit before = node_segment(fe.x.data(), M.segments[s], x_prev);
+                if (!before.inside || r - (back ? -before.gap : before.gap) > 0) continue;
+                if (best >= 0 && depth >= best_depth) continue;
+            }
+            best = si;
+            best_hit = hit;
+            best_normal = n;
+            best_depth = depth;
+        }
+        NodeHit h;
+        h.depth = best >= 0 ? best_depth : -1;
+        h.normal = best_normal;
+        if (start) start_slot(C, h, slot);
+        const double delta = update_slot(h, slot);
+        slot.segment = delta > 0 || slot.state == kTouching ? best : -1;
+        if (!(delta > 0)) continue;
+        const auto& seg = M.segments[static_cast<size_t>(best)];
+        Vec3 v_master = Vec3::Zero();
+        double m_eff = model.fe.mass[static_cast<size_t>(node)];
+        for (int i = 0; i < 4; ++i)
+            if (seg[static_cast<size_t>(i)] >= 0 && best_hit.w[static_cast<size_t>(i)] != 0) {
+                v_master += best_hit.w[static_cast<size_t>(i)] * node_v(fe, seg[static_cast<size_t>(i)]);
+                const double mi = model.fe.mass[static_cast<size_t>(seg[static_cast<size_t>(i)])];
+                if (mi > 0) m_eff = m_eff > 0 ? std::min(m_eff, mi) : mi;
+            }
+        const double dt_e = std::min(node_element_step(model, fe, S, j), segment_step(model, fe, M, static_cast<size_t>(best)));
+        const bool free = !fe.prescribed[static_cast<size_t>(node)];
+        const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_normal, node_v(fe, node) - v_master, S.area[j],
+                                  m_eff, dt_e, dt, free, bound);
+        if (F.isZero(0)) continue;
+        push_force(fe, cs, node, F);
+        for (int i = 0; i < 4; ++i)
+            if (seg[static_cast<size_t>(i)] >= 0 && best_hit.w[static_cast<size_t>(i)] != 0)
+                push_force(fe, cs, seg[static_cast<size_t>(i)], -best_hit.w[static_cast<size_t>(i)] * F);
+        resultant += F;
+    }
+}
+
 }  // namespace
 
 void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactState& cs) {
@@ -262,10 +378,12 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
     cs.fe_dt_last.assign(models, inf);
     cs.fe_dt_now.assign(models, inf);
     for (const Contact& C : model.contacts) {
-        if (C.kind != ContactKind::MbFe) continue;
+        if (C.kind == ContactKind::MbMb) continue;
         const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+        const std::vector<ContactPair> own{ContactPair{-1, -1, C.characteristic}};
+        const std::vector<ContactPair>& pairs = C.kind == ContactKind::FeFe ? own : C.pairs;
         double& bound = cs.fe_dt_initial[static_cast<size_t>(S.fe_model)];
-        for (const ContactPair& pair : C.pairs)
+        for (const ContactPair& pair : pairs)
             for (size_t j = 0; j < S.nodes.size(); ++j) {
                 const auto n = static_cast<size_t>(S.nodes[j]);
                 const double m = model.fe.mass[n], dt_e = node_element_step(model, fe, S, j);
@@ -285,25 +403,31 @@ double fe_contact_step(const ContactState& cs, int m) {
 
 bool has_fe_contacts(const Model& model) {
     return std::any_of(model.contacts.begin(), model.contacts.end(),
-                       [](const Contact& c) { return c.kind == ContactKind::MbFe; });
+                       [](const Contact& c) { return c.kind != ContactKind::MbMb; });
 }
 
 void init_fe_contacts(const Model& model, ContactState& cs) {
     const size_t nc = model.contacts.size();
     cs.fe_first.assign(nc + 1, 0);
-    size_t nodes_max = 0;
+    size_t nodes_max = 0, surface_max = 0;
     for (size_t c = 0; c < nc; ++c) {
         const Contact& C = model.contacts[c];
         int n = 0;
+        const size_t nodes = C.fe_slave >= 0 ? model.fe_surfaces[static_cast<size_t>(C.fe_slave)].nodes.size() : 0;
         if (C.kind == ContactKind::MbFe) {
-            const size_t nodes = model.fe_surfaces[static_cast<size_t>(C.fe_slave)].nodes.size();
             n = static_cast<int>(C.pairs.size() * nodes);
             nodes_max += C.pairs.size() * nodes;
+        } else if (C.kind == ContactKind::FeFe) {
+            n = static_cast<int>(nodes);
+            nodes_max += 5 * nodes;   // the node and its segment's four
+            surface_max = std::max(surface_max, nodes);
         }
         cs.fe_first[c + 1] = cs.fe_first[c] + n;
     }
     cs.fe_slots.assign(static_cast<size_t>(cs.fe_first[nc]), NodeSlot{});
     cs.fe_contact_started.assign(nc, 0);
+    cs.fe_search.assign(nc, BucketSearch{});
+    cs.fe_node_normal.assign(surface_max, Vec3::Zero());
     cs.fe_resultant.assign(nc, Vec3::Zero());
     // at most one force per slot and cycle: reserved once, no allocation in the cycles
     cs.fe_forced_node.clear();
@@ -327,13 +451,17 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
     cs.fe_forced_v.clear();
     for (size_t ci = 0; ci < model.contacts.size(); ++ci) {
         const Contact& C = model.contacts[ci];
-        if (C.kind != ContactKind::MbFe) continue;
+        if (C.kind == ContactKind::MbMb) continue;
         const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
         if (m >= 0 && S.fe_model != m) continue;
         Vec3& resultant = cs.fe_resultant[ci];
         resultant.setZero();
         const bool start = !cs.fe_contact_started[ci];   // INITIAL_TYPE at the contact's first evaluation
         cs.fe_contact_started[ci] = 1;
+        if (C.kind == ContactKind::FeFe) {
+            fe_fe_forces(model, ci, dt, start, fe, cs);
+            continue;
+        }
         const size_t nn = S.nodes.size();
         for (size_t k = 0; k < C.pairs.size(); ++k) {
             const ContactPair& pair = C.pairs[k];
@@ -393,6 +521,16 @@ std::string fe_contact_summary(const Model& model) {
     mb::MbState st;
     bool have_state = false;
     for (const Contact& C : model.contacts) {
+        if (C.kind == ContactKind::FeFe) {
+            const FeSurface& M = model.fe_surfaces[static_cast<size_t>(C.fe_master)];
+            const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+            o << "  " << C.name << " (CONTACT.FE_FE" << (C.self ? ", self contact" : "") << "): " << S.nodes.size()
+              << " node(s) of GROUP_FE \"" << S.name << "\" against " << M.segments.size() << " segment(s) of \"" << M.name
+              << "\", " << (C.characteristic >= 0 ? model.characteristics[static_cast<size_t>(C.characteristic)].name
+                                                   : std::string("penalty from the elements"))
+              << "\n";
+            continue;
+        }
         if (C.kind != ContactKind::MbFe) continue;
         if (!have_state) {
             mb::init(model, st);

@@ -31,7 +31,7 @@ const std::vector<std::string> kCompiled = {
     "RESTRAINT.JOINT", "RESTRAINT.KELVIN", "RESTRAINT.SIX_DOF", "COMP_SIX_DOF", "OUTPUT_RESTRAINT",
     "RESTRAINT.JOINT_STOP", "RESTRAINT.CARDAN", "RESTRAINT.POINT", "LOAD.POINT", "OUTPUT_BODY_REL",
     "CHARACTERISTIC.CONTACT", "SURFACE.ELLIPSOID", "SURFACE.PLANE", "GROUP_MB", "CONTACT.MB_MB", "CONTACT_FORCE.CHAR",
-    "OUTPUT_CONTACT", "CONTACT.MB_FE"};
+    "OUTPUT_CONTACT", "CONTACT.MB_FE", "CONTACT.FE_FE"};
 
 Mat3 axis_rotation(const std::string& axis, double angle) {
     Vec3 a = axis == "X" ? Vec3::UnitX() : axis == "Y" ? Vec3::UnitY() : Vec3::UnitZ();

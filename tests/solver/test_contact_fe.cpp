@@ -356,3 +356,147 @@ TEST(ContactMbFe, PenaltyFromTheElementsHoldsThePlate) {
     occ_test::record(t, "deepest node / one element's share of the crush", m.penetration_max / share, 1, "-");
     occ_test::record(t, "plate energy after vs before", eE, 0.01, "relative");
 }
+
+namespace {
+
+// Two identical ISOLIN bars (NU 0: one-dimensional) along x, A left of B with a 0.5 mm gap,
+// both in one FE model; CONTACT.FE_FE with A's nodes against B's faces.
+std::string two_bars_deck(int n, double L, double t_end, double h, double k_s, double damping) {
+    const double a = 0.01, gap = 5e-4;
+    const fe::BoxMesh A = fe::box_mesh(n, 1, 1, {L, a, a}, {-L - gap, -a / 2, -a / 2});
+    const fe::BoxMesh B = fe::box_mesh(n, 1, 1, {L, a, a}, {0, -a / 2, -a / 2});
+    std::ostringstream o;
+    o.precision(17);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"" << t_end << "\" TIME_STEP=\"" << h << "\" INT_MTH=\"EULER\"/>\n"
+      << occ::solver::testing::function("contact_stress", "0 0\n1 " + std::to_string(k_s) + "\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"Bar_chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"contact_stress\" DAMP_COEF=\""
+      << damping << "\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"Bars\">\n"
+      << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
+    const int na = A.node_count();
+    for (int i = 0; i < na; ++i) o << "      " << i + 1 << " " << A.x[3 * i] << " " << A.x[3 * i + 1] << " " << A.x[3 * i + 2] << "\n";
+    for (int i = 0; i < na; ++i) o << "      " << na + i + 1 << " " << B.x[3 * i] << " " << B.x[3 * i + 1] << " " << B.x[3 * i + 2] << "\n";
+    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
+    const size_t ne = A.hexa.size() / 8;
+    for (int bar = 0; bar < 2; ++bar)
+        for (size_t e = 0; e < ne; ++e) {
+            o << "      " << bar * ne + e + 1 << " " << bar + 1;
+            for (int k = 0; k < 8; ++k) o << " " << A.hexa[8 * e + k] + 1 + bar * na;
+            o << "\n";
+        }
+    o << "      ]]></TABLE>\n"
+      << "      <MATERIAL.ISOLIN NAME=\"Mat\" DENSITY=\"1000\" E=\"1e7\" NU=\"0\"/>\n"
+      << "      <PROPERTY.SOLID8 NAME=\"Prp\" BULK_VISC_QUAD=\"0\" BULK_VISC_LIN=\"0\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"A_prt\" MATERIAL=\"Mat\" PROPERTY=\"Prp\"/>\n"
+      << "      <PART ID=\"2\" NAME=\"B_prt\" MATERIAL=\"Mat\" PROPERTY=\"Prp\"/>\n"
+      << "      <GROUP_FE NAME=\"A_grp\" PART_LIST=\"A_prt\"/>\n      <GROUP_FE NAME=\"B_grp\" PART_LIST=\"B_prt\"/>\n"
+      << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.FE_FE NAME=\"Bump\" MASTER_SURFACE=\"/S/Bars/B_grp\" SLAVE_SURFACE=\"/S/Bars/A_grp\">\n"
+      << "    <CONTACT_FORCE.CHAR CHAR=\"Bar_chr\"/>\n  </CONTACT.FE_FE>\n"
+      << "  <OUTPUT_CONTACT NAME=\"bump_force\" CONTACT=\"Bump\"/>\n";
+    return o.str();
+}
+
+}  // namespace
+
+// Two identical elastic bars, one striking the other at rest at v0: by the one-dimensional wave
+// solution (Goldsmith, Impact, 1960, ch. 4) they touch for 2 L / c and then have swapped their
+// velocities, the striker at rest and the struck bar moving at v0. Both sides are FE nodes in
+// the same cycle, so momentum is exchanged exactly at every cycle (tolerance 1e-12).
+// The discrete contact differs from the wave solution through its end nodes: their lumped mass
+// (rho A l / 2) rides on the contact spring, damped at half its critical value (undamped it
+// chatters and can part early: at 20 elements the bars separated after 0.875 of 2 L / c,
+// measured), so the striker keeps some velocity and the damping takes some energy, both in
+// proportion to the element length. The test shows that: refining 10 -> 20 -> 40 elements,
+// each error falls (by at least a fifth per halving; measured about 0.6 per halving), and at
+// 40 elements the velocities are within 2 % of the swap, the contact time within 2 % of 2 L / c
+// and the energy after the bars part within the issue's 1 % of the impact's.
+TEST(ContactFeFe, TwoElasticBarsSwapTheirVelocities) {
+    const double L = 0.1, v0 = 1, c = std::sqrt(1e7 / 1000.0), h = 2e-6, t_end = 4 * L / c;
+    const int resolutions[3] = {10, 20, 40};
+    double err_v[3], err_t[3], err_e[3];
+    for (int q = 0; q < 3; ++q) {
+        const int n = resolutions[q];
+        const double k_s = 1e10, damping = 0.5 * 2 * std::sqrt(k_s * 1000 * (L / n) / 2);   // per area
+        occ_test::HybridRun r(model_of(two_bars_deck(n, L, t_end, h, k_s, damping), "two_bars"));
+        const size_t na = static_cast<size_t>((n + 1) * 2 * 2);
+        for (size_t i = 0; i < na; ++i) r.fe.v[3 * i] = v0;   // bar A moves
+        const double m_bar = 1000 * L * 0.01 * 0.01, E0 = 0.5 * m_bar * v0 * v0;
+        double t_first = -1, t_last = -1, worst_p = 0;
+        for (long i = 0; i < std::llround(t_end / h); ++i) {
+            r.step();
+            const double t = (i + 1) * h;
+            if (r.cs.fe_resultant[0].norm() > 0) {
+                if (t_first < 0) t_first = t;
+                t_last = t;
+            }
+            worst_p = std::max(worst_p, std::abs(fe_momentum(r.model, r.fe).x() - m_bar * v0) / (m_bar * v0));
+        }
+        ASSERT_GT(t_first, 0) << "the bars never touched";
+        EXPECT_LT(worst_p, 1e-12) << n << " elements";
+        double pa = 0, pb = 0;
+        for (size_t i = 0; i < 2 * na; ++i) (i < na ? pa : pb) += r.model.fe.mass[i] * r.fe.v[3 * i];
+        const double va = pa / m_bar, vb = pb / m_bar;
+        const fe::FeEnergies e = fe::energies(r.model.fe, r.fe);
+        err_v[q] = std::max(std::abs(va), std::abs(vb - v0)) / v0;
+        err_t[q] = std::abs((t_last - t_first) - 2 * L / c) / (2 * L / c);
+        err_e[q] = std::abs(e.kinetic + e.internal + e.hourglass - E0) / E0;
+        if (q == 0) occ_test::record(occ_test::current_test(), "momentum, worst over the run", worst_p, 1e-12, "relative");
+    }
+    for (int q = 1; q < 3; ++q) {
+        EXPECT_LT(err_v[q], 0.8 * err_v[q - 1]) << resolutions[q] << " elements";
+        EXPECT_LT(err_t[q], 0.8 * err_t[q - 1]) << resolutions[q] << " elements";
+        EXPECT_LT(err_e[q], 0.8 * err_e[q - 1]) << resolutions[q] << " elements";
+    }
+    EXPECT_LT(err_v[2], 0.02);
+    EXPECT_LT(err_t[2], 0.02);
+    EXPECT_LT(err_e[2], 0.01);
+    const std::string t = occ_test::current_test();
+    occ_test::record(t, "velocities after vs the swap (40 elements)", err_v[2], 0.02, "of v0");
+    occ_test::record(t, "contact time vs 2 L / c (40 elements)", err_t[2], 0.02, "relative");
+    occ_test::record(t, "energy after vs before (40 elements)", err_e[2], 0.01, "relative");
+    occ_test::record(t, "velocity error 40 / 20 elements", err_v[2] / err_v[1], 0.8, "ratio");
+}
+
+// Self contact: the two bars of the test above as one GROUP_FE in contact with itself (every
+// surface node a slave against every segment but its own; the bars' faces then push both
+// ways). A node never pushes off its own segments or its neighbours that face the same way,
+// so the bars at rest beside themselves feel nothing until they meet, and then swap their
+// velocities as with two groups: within 2 % at 40 elements, energy within 1 %, momentum to
+// round-off, and the faces never cross by more than a tenth of an element.
+TEST(ContactFeFe, SelfContactOfOneGroupStopsTheBarsAsTwoGroupsDo) {
+    const int n = 40;
+    const double L = 0.1, v0 = 1, h = 2e-6, t_end = 0.004, k_s = 1e10;
+    const double damping = 0.5 * 2 * std::sqrt(k_s * 1000 * (L / n) / 2);
+    std::string d = two_bars_deck(n, L, t_end, h, k_s, damping);
+    const std::string a = "<GROUP_FE NAME=\"A_grp\" PART_LIST=\"A_prt\"/>", m = "MASTER_SURFACE=\"/S/Bars/B_grp\"";
+    d.replace(d.find(a), a.size(), "<GROUP_FE NAME=\"A_grp\" PART_LIST=\"A_prt B_prt\"/>");
+    d.replace(d.find(m), m.size(), "MASTER_SURFACE=\"/S/Bars/A_grp\"");
+    occ_test::HybridRun r(model_of(d, "self_bars"));
+    ASSERT_TRUE(r.model.contacts[0].self);
+    const size_t na = static_cast<size_t>((n + 1) * 2 * 2);
+    for (size_t i = 0; i < na; ++i) r.fe.v[3 * i] = v0;
+    const double m_bar = 1000 * L * 0.01 * 0.01, E0 = 0.5 * m_bar * v0 * v0;
+    double worst_p = 0, crossed = 0;
+    for (long i = 0; i < std::llround(t_end / h); ++i) {
+        r.step();
+        worst_p = std::max(worst_p, std::abs(fe_momentum(r.model, r.fe).x() - m_bar * v0) / (m_bar * v0));
+        double a_right = -1, b_left = 1;   // A's front face and B's back face
+        for (size_t k = 0; k < na; ++k) a_right = std::max(a_right, r.fe.x[3 * k]);
+        for (size_t k = na; k < 2 * na; ++k) b_left = std::min(b_left, r.fe.x[3 * k]);
+        crossed = std::max(crossed, a_right - b_left);
+    }
+    double pa = 0, pb = 0;
+    for (size_t i = 0; i < 2 * na; ++i) (i < na ? pa : pb) += r.model.fe.mass[i] * r.fe.v[3 * i];
+    const double err_v = std::max(std::abs(pa / m_bar), std::abs(pb / m_bar - v0)) / v0;
+    const fe::FeEnergies e = fe::energies(r.model.fe, r.fe);
+    const double err_e = std::abs(e.kinetic + e.internal + e.hourglass - E0) / E0;
+    EXPECT_LT(worst_p, 1e-12);
+    EXPECT_LT(err_v, 0.02);
+    EXPECT_LT(err_e, 0.01);
+    EXPECT_LT(crossed, 0.1 * L / n) << "the faces crossed by " << crossed << " m";
+    const std::string t = occ_test::current_test();
+    occ_test::record(t, "velocities after vs the swap", err_v, 0.02, "of v0");
+    occ_test::record(t, "energy after vs before", err_e, 0.01, "relative");
+    occ_test::record(t, "deepest crossing of the faces / element length", crossed / (L / n), 0.1, "-");
+}
