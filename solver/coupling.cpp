@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <utility>
 #include "solver/contact/contact_fe.hpp"
 #include "solver/mb/multibody.hpp"
@@ -61,25 +62,34 @@ struct CycleContacts {
     double s = 0;   // the cycle's start as a fraction of the multibody step
 };
 
-// One FE cycle of length dt of FE model m (all: m < 0): gravity at the cycle's start time,
-// the contact forces, the reactions accumulated, the step.
-void fe_cycle(const Model& model, fe::FeState& fe, Coupling& c, double dt, int m, const CycleContacts& contacts = {}) {
+// One FE cycle of length dt of the FE models `models` together (empty: all, as one): gravity
+// at the cycle's start time, the contact forces, the reactions accumulated, the steps.
+void fe_cycle(const Model& model, fe::FeState& fe, Coupling& c, double dt, std::span<const int> models,
+              const CycleContacts& contacts = {}) {
     const fe::FeModel& F = model.fe;
     system_gravity(model, fe.time, c);
-    const auto [n0, n] = node_range(model, fe, m);
-    for (std::size_t i = n0; i < n; ++i) {
-        if (fe.prescribed[i]) {
-            if (contacts.state) std::fill_n(fe.f_ext.begin() + static_cast<std::ptrdiff_t>(3 * i), 3, 0.0);   // contact may load it
-            continue;
+    static const int kAll[1] = {-1};
+    const std::span<const int> each = models.empty() ? std::span<const int>(kAll) : models;
+    for (const int m : each) {
+        const auto [n0, n] = node_range(model, fe, m);
+        for (std::size_t i = n0; i < n; ++i) {
+            if (fe.prescribed[i]) {
+                if (contacts.state) std::fill_n(fe.f_ext.begin() + static_cast<std::ptrdiff_t>(3 * i), 3, 0.0);   // contact may load it
+                continue;
+            }
+            const Vec3& g = c.system_gravity[static_cast<std::size_t>(F.node_model[i])];
+            for (int k = 0; k < 3; ++k) fe.f_ext[3 * i + k] = F.mass[i] * g[k];
         }
-        const Vec3& g = c.system_gravity[static_cast<std::size_t>(F.node_model[i])];
-        for (int k = 0; k < 3; ++k) fe.f_ext[3 * i + k] = F.mass[i] * g[k];
     }
-    if (contacts.state) contact::fe_contact_forces(model, *contacts.path, contacts.s, dt, fe, *contacts.state, m);
+    if (contacts.state) contact::fe_contact_forces(model, *contacts.path, contacts.s, dt, fe, *contacts.state, models);
     // The reactions are those of the internal forces this cycle's velocity update uses (the
     // forces at the cycle's start): the free nodes receive exactly the opposite impulse.
-    fe_accumulate_reactions(model, fe, c, m);
-    fe::step(F, model.functions, fe, dt, m);
+    const double t = fe.time;
+    for (const int m : each) {
+        fe_accumulate_reactions(model, fe, c, m);
+        fe.time = t;   // each model of the group steps t -> t + dt
+        fe::step(F, model.functions, fe, dt, m);
+    }
     if (contacts.state) contact::fe_contact_work(fe, *contacts.state, dt);
 }
 
@@ -126,6 +136,7 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
     c.cycles = 1;
     c.fe_step = std::numeric_limits<double>::infinity();
     if (contacts) contact::init_fe_contact_steps(model, fe, *contacts);
+    c.groups = contact::fe_contact_groups(model, static_cast<int>(models));
     for (std::size_t m = 0; m < models; ++m) {
         const double rf = F.models.empty() ? 1.0 : F.models[m].reduction_factor;
         const int given = F.models.empty() ? 0 : F.models[m].cycles;
@@ -169,7 +180,7 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
             }
         }
         fe.time = t0;   // the system accelerations of TIME_START throughout
-        fe_cycle(model, fe, c, c.fe_step, -1);
+        fe_cycle(model, fe, c, c.fe_step, {});
     }
     (void)mb;
     fe.time = t0;
@@ -260,19 +271,24 @@ FeAdvance advance_fe(const Model& model, const mb::MbState& mb, fe::FeState& fe,
     FeAdvance r;
     r.dt_min = std::numeric_limits<double>::infinity();
     const double t0 = fe.time;
-    for (std::size_t m = 0; m < fe.ranges.size() && !fe.failed; ++m) {
-        const fe::FeModelInfo* info = model.fe.models.empty() ? nullptr : &model.fe.models[m];
-        const int now = cycles_for(h, info ? info->reduction_factor : 1.0, stable_step(fe, contacts, m));
-        // VARIABLE follows the current stable step both ways (never below the deck's NR_OF_CYCLES);
-        // CONSTANT keeps the initial step while it is stable and shortens it only when deformation
-        // (a densifying foam, a crushed element) makes the stable step shorter: never unstable.
-        const int k = info && info->variable_step ? std::max(now, c.model_cycles_given[m])
-                                                  : std::max(c.model_cycles[m], now);
-        c.model_cycles_now[m] = k;
+    for (const std::vector<int>& group : c.groups) {
+        if (fe.failed) break;
+        int k = 1;
+        for (const int gm : group) {
+            const auto m = static_cast<std::size_t>(gm);
+            const fe::FeModelInfo* info = model.fe.models.empty() ? nullptr : &model.fe.models[m];
+            const int now = cycles_for(h, info ? info->reduction_factor : 1.0, stable_step(fe, contacts, m));
+            // VARIABLE follows the current stable step both ways (never below the deck's NR_OF_CYCLES);
+            // CONSTANT keeps the initial step while it is stable and shortens it only when deformation
+            // (a densifying foam, a crushed element) makes the stable step shorter: never unstable.
+            k = std::max(k, info && info->variable_step ? std::max(now, c.model_cycles_given[m])
+                                                       : std::max(c.model_cycles[m], now));
+        }
+        for (const int gm : group) c.model_cycles_now[static_cast<std::size_t>(gm)] = k;
         const double dt = h / k;
-        fe.time = t0;   // every model runs t -> t + h on its own clock
+        fe.time = t0;   // every group runs t -> t + h on its own clock
         for (int j = 0; j < k && !fe.failed; ++j)
-            fe_cycle(model, fe, c, dt, static_cast<int>(m), CycleContacts{contacts, &path, static_cast<double>(j) / k});
+            fe_cycle(model, fe, c, dt, group, CycleContacts{contacts, &path, static_cast<double>(j) / k});
         r.dt_min = std::min(r.dt_min, dt);
         r.dt_max = std::max(r.dt_max, dt);
         r.cycles_max = std::max(r.cycles_max, k);

@@ -13,7 +13,8 @@
 //      the bodies at t + h: no drift between nodes and bodies;
 //   4. each FE model runs its own k_m cycles of h / k_m from its own stable step and its
 //      CONTROL_FE_TIME_STEP (thesis B.2: models that are not in contact may subcycle
-//      independently): gravity on the free nodes, the MB_FE contact forces (with the bodies'
+//      independently; models joined by a CONTACT.FE_FE run together, the most cycles of
+//      them): gravity on the free nodes, the MB_FE contact forces (with the bodies'
 //      surfaces moving along the step: contact_fe.hpp), the central-difference step, the
 //      reactions accumulated. Steps 3 and 4 are advance_fe. The contacts' reactions on the
 //      bodies are held over the next step (applied by the contact hook).
@@ -47,6 +48,9 @@ struct Coupling {
     // the chord to x_body(t+h).
     std::vector<Mat3> body_rot_prev;
     std::vector<Vec3> body_pos_prev;    // per body: its origin at the start of the coming step (CONTACT.MB_FE)
+    // The FE models that CONTACT.FE_FE joins run one step (contact::fe_contact_groups): each
+    // group the most cycles of its members.
+    std::vector<std::vector<int>> groups;
 };
 
 // Sizes the coupling, places the supported nodes on their bodies (init state) and chooses

@@ -81,7 +81,10 @@ struct ContactState {
     std::vector<Vec3> fe_forced_v;               // ... the node's velocity before the cycle's step (v(n-1/2))
     std::vector<std::int8_t> fe_contact_started; // per contact: its slots' states are set (at its first evaluation)
     std::vector<BucketSearch> fe_search;         // per contact: CONTACT.FE_FE's search (built at its first evaluation)
-    std::vector<Vec3> fe_node_normal;            // scratch: the slave surface's node normals (self contact)
+    std::vector<Vec3> fe_node_normal;            // scratch: the slave surface's node normals
+    std::vector<double> fe_node_k, fe_node_c, fe_node_dt, fe_node_m;   // per FE node: its contact springs summed over
+                                                 // the cycle, its elements' step, its mass (the step bound)
+    std::vector<std::int32_t> fe_touched;        // the nodes with springs this cycle
     std::vector<Vec3> fe_impulse, fe_angular_impulse;   // per body: the reactions' impulse over the cycles, and its
                                                  // moment about the centre of gravity
     std::vector<Vec3> fe_force, fe_torque;       // per body: the reactions held over the multibody step

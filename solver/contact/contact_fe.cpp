@@ -200,10 +200,22 @@ void node_spring(const Model& model, const Contact& C, int ci, double A, double 
 // A node's contact force at penetration delta > 0 along the unit normal n (pointing where the
 // node is pushed), with the node's velocity relative to the surface v_rel: the characteristic
 // ci (FORCE per node, STRESS x the node's area A; -1 the penalty from the node's mass m and its
-// elements' step dt_e), DAMP_COEF, friction. Commits the slot's history; lowers `dt_bound` to
-// the node's step with its contact spring. Zero when the normal force would pull.
+// elements' step dt_e), DAMP_COEF, friction. Commits the slot's history; adds its contact
+// spring to the node's (node_spring_add) for the step bound.
+// The contact springs on one node add up for its step bound (a foam node between the impactor
+// and a rib is in two contacts): summed here over the cycle, bounded at its end (fe_step_bounds).
+void node_spring_add(ContactState& cs, std::int32_t node, double m, double dt_e, double k, double c) {
+    const auto n = static_cast<size_t>(node);
+    if (cs.fe_node_k[n] == 0 && cs.fe_node_c[n] == 0 && cs.fe_node_dt[n] == 0) cs.fe_touched.push_back(node);
+    cs.fe_node_k[n] += k;
+    cs.fe_node_c[n] += c;
+    cs.fe_node_m[n] = cs.fe_node_dt[n] == 0 ? m : std::min(cs.fe_node_m[n], m);
+    cs.fe_node_dt[n] = cs.fe_node_dt[n] == 0 ? dt_e : std::min(cs.fe_node_dt[n], dt_e);
+}
+
 Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, double delta, const Vec3& n,
-                const Vec3& v_rel, double A, double m, double dt_e, double dt, bool free, double& dt_bound) {
+                const Vec3& v_rel, double A, double m, double dt_e, double dt, bool free, std::int32_t node,
+                ContactState& cs) {
     const double vn = v_rel.dot(n), rate = -vn;
     double Fn = C.damp_coef * rate;
     if (ci >= 0) {
@@ -215,10 +227,10 @@ Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, do
     } else {
         Fn += kPenaltyScale * m / (dt_e * dt_e) * delta;   // the element's own stiffness, a tenth of it
     }
-    if (m > 0 && std::isfinite(dt_e)) {
+    if (free && m > 0 && std::isfinite(dt_e)) {
         double k_t, c_t;
         node_spring(model, C, ci, A, m, dt_e, delta, k_t, c_t);
-        dt_bound = std::min(dt_bound, node_step(m, dt_e, k_t, c_t));
+        node_spring_add(cs, node, m, dt_e, k_t, c_t);
     }
     if (!(Fn > 0)) return Vec3::Zero();   // never pulls
     Vec3 F = Fn * n;
@@ -293,14 +305,11 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
     }
     Vec3& resultant = cs.fe_resultant[ci];
     NodeSlot* slots = cs.fe_slots.data() + cs.fe_first[ci];
-    double& bound = cs.fe_dt_now[static_cast<size_t>(S.fe_model)];
     for (size_t j = 0; j < S.nodes.size(); ++j) {
         const std::int32_t node = S.nodes[j];
         const Vec3 x = node_x(fe, node);
         NodeSlot& slot = slots[j];
-        // x(n-1) = x(n) - dt v(n-1/2): where the node came from (the previous cycle's length is
-        // this one's, or close to it)
-        const Vec3 x_prev = x - dt * node_v(fe, node);
+        const Vec3 v_node = node_v(fe, node);
         const bool touching = slot.state == kTouching && slot.segment >= 0;
         int best = -1;
         SegmentHit best_hit;
@@ -329,9 +338,14 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
                 best_align = align;
             } else {
                 // a new contact only with a segment the node was in front of, within its bounds,
-                // at the previous cycle: a node on the plane of a side face (two blocks' edges
-                // aligned) is not pushed sideways out of the face it went through
-                const SegmentHit before = node_segment(fe.x.data(), M.segments[s], x_prev);
+                // at the previous cycle: x - dt (v_node - v_segment) is where the node was relative
+                // to the segment (v(n-1/2) moved both there; the previous cycle's length is this
+                // one's, or close to it), so a node at rest struck by a moving face counts too
+                Vec3 v_seg = Vec3::Zero();
+                for (int q = 0; q < 4; ++q)
+                    if (M.segments[s][static_cast<size_t>(q)] >= 0)
+                        v_seg += hit.w[static_cast<size_t>(q)] * node_v(fe, M.segments[s][static_cast<size_t>(q)]);
+                const SegmentHit before = node_segment(fe.x.data(), M.segments[s], x - dt * (v_node - v_seg));
                 if (!before.inside || r - (back ? -before.gap : before.gap) > 0) continue;
                 if (best >= 0 && depth >= best_depth) continue;
             }
@@ -358,8 +372,8 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
             }
         const double dt_e = std::min(node_element_step(model, fe, S, j), segment_step(model, fe, M, static_cast<size_t>(best)));
         const bool free = !fe.prescribed[static_cast<size_t>(node)];
-        const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_normal, node_v(fe, node) - v_master, S.area[j],
-                                  m_eff, dt_e, dt, free, bound);
+        const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_normal, v_node - v_master, S.area[j],
+                                  m_eff, dt_e, dt, free, node, cs);
         if (F.isZero(0)) continue;
         push_force(fe, cs, node, F);
         for (int i = 0; i < 4; ++i)
@@ -428,6 +442,10 @@ void init_fe_contacts(const Model& model, ContactState& cs) {
     cs.fe_contact_started.assign(nc, 0);
     cs.fe_search.assign(nc, BucketSearch{});
     cs.fe_node_normal.assign(surface_max, Vec3::Zero());
+    const size_t fe_nodes = model.fe.node_ids.size();
+    for (auto* v : {&cs.fe_node_k, &cs.fe_node_c, &cs.fe_node_dt, &cs.fe_node_m}) v->assign(fe_nodes, 0.0);
+    cs.fe_touched.clear();
+    cs.fe_touched.reserve(fe_nodes);
     cs.fe_resultant.assign(nc, Vec3::Zero());
     // at most one force per slot and cycle: reserved once, no allocation in the cycles
     cs.fe_forced_node.clear();
@@ -443,8 +461,34 @@ void init_fe_contacts(const Model& model, ContactState& cs) {
     cs.fe_work = cs.fe_work_free = 0;
 }
 
+std::vector<std::vector<int>> fe_contact_groups(const Model& model, int fe_models) {
+    std::vector<int> root(static_cast<size_t>(std::max(fe_models, 0)));
+    for (size_t i = 0; i < root.size(); ++i) root[i] = static_cast<int>(i);
+    auto find = [&](int a) {
+        while (root[static_cast<size_t>(a)] != a) a = root[static_cast<size_t>(a)] = root[static_cast<size_t>(root[static_cast<size_t>(a)])];
+        return a;
+    };
+    for (const Contact& C : model.contacts) {
+        if (C.kind != ContactKind::FeFe) continue;
+        const int a = find(model.fe_surfaces[static_cast<size_t>(C.fe_master)].fe_model);
+        const int b = find(model.fe_surfaces[static_cast<size_t>(C.fe_slave)].fe_model);
+        root[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+    }
+    std::vector<std::vector<int>> groups;
+    std::vector<int> index(root.size(), -1);
+    for (int m = 0; m < fe_models; ++m) {
+        const int r = find(m);
+        if (index[static_cast<size_t>(r)] < 0) {
+            index[static_cast<size_t>(r)] = static_cast<int>(groups.size());
+            groups.emplace_back();
+        }
+        groups[static_cast<size_t>(index[static_cast<size_t>(r)])].push_back(m);
+    }
+    return groups;
+}
+
 void fe_contact_forces(const Model& model, const BodyPath& path, double s, double dt, fe::FeState& fe,
-                       ContactState& cs, int m) {
+                       ContactState& cs, std::span<const int> models) {
     cs.fe_forced_node.clear();
     cs.fe_forced.clear();
     cs.fe_forced_free.clear();
@@ -453,7 +497,7 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
         const Contact& C = model.contacts[ci];
         if (C.kind == ContactKind::MbMb) continue;
         const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
-        if (m >= 0 && S.fe_model != m) continue;
+        if (!models.empty() && std::find(models.begin(), models.end(), S.fe_model) == models.end()) continue;
         Vec3& resultant = cs.fe_resultant[ci];
         resultant.setZero();
         const bool start = !cs.fe_contact_started[ci];   // INITIAL_TYPE at the contact's first evaluation
@@ -477,12 +521,9 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
                 if (!(delta > 0)) continue;
                 const Vec3 v_rel = node_v(fe, node) - (M.vel + M.omega.cross(h.point - M.pos));
                 const auto n = static_cast<size_t>(node);
-                double& bound = cs.fe_dt_now[static_cast<size_t>(S.fe_model)];
-                double unused = bound;
                 const bool free = !fe.prescribed[n];
                 const Vec3 F = node_force(model, C, pair.characteristic, slot, delta, h.normal, v_rel, S.area[j],
-                                          model.fe.mass[n], node_element_step(model, fe, S, j), dt, free,
-                                          free ? bound : unused);
+                                          model.fe.mass[n], node_element_step(model, fe, S, j), dt, free, node, cs);
                 if (F.isZero(0)) continue;
                 push_force(fe, cs, node, F);
                 resultant += F;
@@ -494,6 +535,14 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
             }
         }
     }
+    // the step bound of every node touched this cycle, its springs summed
+    for (const std::int32_t node : cs.fe_touched) {
+        const auto n = static_cast<size_t>(node);
+        double& bound = cs.fe_dt_now[static_cast<size_t>(model.fe.node_model[n])];
+        bound = std::min(bound, node_step(cs.fe_node_m[n], cs.fe_node_dt[n], cs.fe_node_k[n], cs.fe_node_c[n]));
+        cs.fe_node_k[n] = cs.fe_node_c[n] = cs.fe_node_dt[n] = cs.fe_node_m[n] = 0;
+    }
+    cs.fe_touched.clear();
 }
 
 void fe_contact_work(const fe::FeState& fe, ContactState& cs, double dt) {

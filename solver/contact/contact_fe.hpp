@@ -17,6 +17,7 @@
 // Energy: the work of the forces on the nodes (fe_work, the central-difference quadrature of
 // fe::step) and on the bodies (ContactState::work, the kernel's quadrature) is the contact's.
 // docs/theory-contact.md section 5.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -61,11 +62,17 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
 // touching nodes at their tangents (infinity when m has no slave nodes).
 double fe_contact_step(const ContactState& cs, int m);
 
-// The contact forces of FE model m's nodes (all models: m < 0) at the FE cycle of length dt
-// that starts at t + s h: adds them to fe.f_ext (after the caller set f_ext for the cycle) and
-// their reactions' impulse to the bodies' sums. No allocation.
+// The contact forces of the contacts whose slave is in one of the FE models `models` (all:
+// empty) at the FE cycle of length dt that starts at t + s h: adds them to fe.f_ext (after the
+// caller set f_ext for the cycle) and their reactions' impulse to the bodies' sums. An FE_FE
+// contact also loads its master's nodes: the caller steps the models it joins together.
+// No allocation.
 void fe_contact_forces(const Model& model, const BodyPath& path, double s, double dt, fe::FeState& fe,
-                       ContactState& cs, int m);
+                       ContactState& cs, std::span<const int> models);
+
+// The FE models that FE_FE contacts join (each group sorted, the groups by their first model;
+// a model in no FE_FE contact is a group of its own): they must share one step.
+std::vector<std::vector<int>> fe_contact_groups(const Model& model, int fe_models);
 
 // After fe::step of that cycle: the work of its contact forces with the nodes' new velocities.
 void fe_contact_work(const fe::FeState& fe, ContactState& cs, double dt);

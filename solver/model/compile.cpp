@@ -862,10 +862,6 @@ private:
         if (M.segments.empty())
             ix_.fail(r, "MASTER_SURFACE", "GROUP_FE \"" + M.name + "\" has no segments (no shell or membrane and no free "
                                           "solid face all of whose nodes are in it): a master needs a surface");
-        if (M.fe_model != S.fe_model)
-            ix_.fail(r, "SLAVE_SURFACE", "\"" + S.name + "\" and \"" + M.name + "\" are in two FE models: FE models in "
-                                         "contact must share one time step, which is not built yet; put both parts in "
-                                         "one FE_MODEL");
         if (const int turned = orient_sheets(ix_, m_, *side[0], M); turned > 0)
             warn(r, "MASTER_SURFACE", std::to_string(turned) + " shell segment(s) of GROUP_FE \"" + M.name +
                                           "\" were turned to agree with their neighbours (their node order differs)");

@@ -359,39 +359,56 @@ TEST(ContactMbFe, PenaltyFromTheElementsHoldsThePlate) {
 
 namespace {
 
-// Two identical ISOLIN bars (NU 0: one-dimensional) along x, A left of B with a 0.5 mm gap,
-// both in one FE model; CONTACT.FE_FE with A's nodes against B's faces.
-std::string two_bars_deck(int n, double L, double t_end, double h, double k_s, double damping) {
+// Two ISOLIN bars (NU 0: one-dimensional) along x, A left of B with a 0.5 mm gap, both in one
+// FE model (or B in a second one, of Young's modulus E_b); CONTACT.FE_FE with A's nodes
+// against B's faces.
+std::string two_bars_deck(int n, double L, double t_end, double h, double k_s, double damping, bool two_models = false,
+                          double E_b = 1e7) {
     const double a = 0.01, gap = 5e-4;
     const fe::BoxMesh A = fe::box_mesh(n, 1, 1, {L, a, a}, {-L - gap, -a / 2, -a / 2});
     const fe::BoxMesh B = fe::box_mesh(n, 1, 1, {L, a, a}, {0, -a / 2, -a / 2});
+    const int na = A.node_count();
+    const size_t ne = A.hexa.size() / 8;
     std::ostringstream o;
     o.precision(17);
+    auto tables = [&](int bar, const fe::BoxMesh& mesh, bool both) {
+        o << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
+        for (int b = bar; b < (both ? 2 : bar + 1); ++b) {
+            const fe::BoxMesh& q = b == 0 ? A : B;
+            for (int i = 0; i < na; ++i)
+                o << "      " << b * na + i + 1 << " " << q.x[3 * i] << " " << q.x[3 * i + 1] << " " << q.x[3 * i + 2] << "\n";
+        }
+        o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
+        for (int b = bar; b < (both ? 2 : bar + 1); ++b)
+            for (size_t e = 0; e < ne; ++e) {
+                o << "      " << b * ne + e + 1 << " " << b + 1;
+                for (int k = 0; k < 8; ++k) o << " " << mesh.hexa[8 * e + k] + 1 + b * na;
+                o << "\n";
+            }
+        o << "      ]]></TABLE>\n"
+          << "      <MATERIAL.ISOLIN NAME=\"Mat\" DENSITY=\"1000\" E=\"" << (bar == 1 ? E_b : 1e7) << "\" NU=\"0\"/>\n"
+          << "      <MATERIAL.ISOLIN NAME=\"Mat_b\" DENSITY=\"1000\" E=\"" << E_b << "\" NU=\"0\"/>\n"
+          << "      <PROPERTY.SOLID8 NAME=\"Prp\" BULK_VISC_QUAD=\"0\" BULK_VISC_LIN=\"0\"/>\n";
+        if (bar == 0) o << "      <PART ID=\"1\" NAME=\"A_prt\" MATERIAL=\"Mat\" PROPERTY=\"Prp\"/>\n";
+        if (bar == 1 || both) o << "      <PART ID=\"2\" NAME=\"B_prt\" MATERIAL=\"Mat_b\" PROPERTY=\"Prp\"/>\n";
+        if (bar == 0) o << "      <GROUP_FE NAME=\"A_grp\" PART_LIST=\"A_prt\"/>\n";
+        if (bar == 1 || both) o << "      <GROUP_FE NAME=\"B_grp\" PART_LIST=\"B_prt\"/>\n";
+    };
     o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"" << t_end << "\" TIME_STEP=\"" << h << "\" INT_MTH=\"EULER\"/>\n"
       << occ::solver::testing::function("contact_stress", "0 0\n1 " + std::to_string(k_s) + "\n")
       << "  <CHARACTERISTIC.CONTACT NAME=\"Bar_chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"contact_stress\" DAMP_COEF=\""
       << damping << "\"/>\n"
-      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"Bars\">\n"
-      << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
-    const int na = A.node_count();
-    for (int i = 0; i < na; ++i) o << "      " << i + 1 << " " << A.x[3 * i] << " " << A.x[3 * i + 1] << " " << A.x[3 * i + 2] << "\n";
-    for (int i = 0; i < na; ++i) o << "      " << na + i + 1 << " " << B.x[3 * i] << " " << B.x[3 * i + 1] << " " << B.x[3 * i + 2] << "\n";
-    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
-    const size_t ne = A.hexa.size() / 8;
-    for (int bar = 0; bar < 2; ++bar)
-        for (size_t e = 0; e < ne; ++e) {
-            o << "      " << bar * ne + e + 1 << " " << bar + 1;
-            for (int k = 0; k < 8; ++k) o << " " << A.hexa[8 * e + k] + 1 + bar * na;
-            o << "\n";
-        }
-    o << "      ]]></TABLE>\n"
-      << "      <MATERIAL.ISOLIN NAME=\"Mat\" DENSITY=\"1000\" E=\"1e7\" NU=\"0\"/>\n"
-      << "      <PROPERTY.SOLID8 NAME=\"Prp\" BULK_VISC_QUAD=\"0\" BULK_VISC_LIN=\"0\"/>\n"
-      << "      <PART ID=\"1\" NAME=\"A_prt\" MATERIAL=\"Mat\" PROPERTY=\"Prp\"/>\n"
-      << "      <PART ID=\"2\" NAME=\"B_prt\" MATERIAL=\"Mat\" PROPERTY=\"Prp\"/>\n"
-      << "      <GROUP_FE NAME=\"A_grp\" PART_LIST=\"A_prt\"/>\n      <GROUP_FE NAME=\"B_grp\" PART_LIST=\"B_prt\"/>\n"
-      << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
-      << "  <CONTACT.FE_FE NAME=\"Bump\" MASTER_SURFACE=\"/S/Bars/B_grp\" SLAVE_SURFACE=\"/S/Bars/A_grp\">\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"Bars\">\n";
+    tables(0, A, !two_models);
+    o << "    </FE_MODEL>\n";
+    if (two_models) {
+        o << "    <FE_MODEL NAME=\"Bars_b\">\n";
+        tables(1, B, false);
+        o << "    </FE_MODEL>\n";
+    }
+    o << "  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.FE_FE NAME=\"Bump\" MASTER_SURFACE=\"/S/" << (two_models ? "Bars_b" : "Bars")
+      << "/B_grp\" SLAVE_SURFACE=\"/S/Bars/A_grp\">\n"
       << "    <CONTACT_FORCE.CHAR CHAR=\"Bar_chr\"/>\n  </CONTACT.FE_FE>\n"
       << "  <OUTPUT_CONTACT NAME=\"bump_force\" CONTACT=\"Bump\"/>\n";
     return o.str();
@@ -499,4 +516,79 @@ TEST(ContactFeFe, SelfContactOfOneGroupStopsTheBarsAsTwoGroupsDo) {
     occ_test::record(t, "velocities after vs the swap", err_v, 0.02, "of v0");
     occ_test::record(t, "energy after vs before", err_e, 0.01, "relative");
     occ_test::record(t, "deepest crossing of the faces / element length", crossed / (L / n), 0.1, "-");
+}
+
+// FE models in contact share one step: bar B in a second FE model, four times stiffer (its
+// stable step half of A's; A's own is bounded by its contact springs). Alone, each model would
+// take its own cycles; joined by the contact, both take the group's most, so the contact forces on both sides act in the
+// same cycle and momentum is exchanged exactly (1e-12). The energy after the bars part is the
+// impact's less what the contact damping took (the end nodes damped at half their critical
+// value as in the test above, where it took 0.6 % at 40 elements; bound 2 %, the stiffer bar's
+// end node being damped harder against its spring). The struck bar is stiffer, so the
+// velocities do not simply swap.
+TEST(ContactFeFe, FeModelsInContactShareOneStep) {
+    const int n = 40;
+    const double L = 0.1, v0 = 1, h = 2e-5, t_end = 0.004, k_s = 1e10;
+    const double damping = 0.5 * 2 * std::sqrt(k_s * 1000 * (L / n) / 2);
+    occ_test::HybridRun r(model_of(two_bars_deck(n, L, t_end, h, k_s, damping, true, 4e7), "two_models"));
+    ASSERT_EQ(r.fe.ranges.size(), 2u);
+    ASSERT_EQ(r.c.groups.size(), 1u) << "the contact must join the two FE models";
+    const size_t na = static_cast<size_t>((n + 1) * 2 * 2);
+    for (size_t i = 0; i < na; ++i) r.fe.v[3 * i] = v0;
+    const double m_bar = 1000 * L * 0.01 * 0.01, E0 = 0.5 * m_bar * v0 * v0;
+    double worst_p = 0;
+    for (long i = 0; i < std::llround(t_end / h); ++i) {
+        r.step();
+        EXPECT_EQ(r.c.model_cycles_now[0], r.c.model_cycles_now[1]);
+        worst_p = std::max(worst_p, std::abs(fe_momentum(r.model, r.fe).x() - m_bar * v0) / (m_bar * v0));
+    }
+    const fe::FeEnergies e = fe::energies(r.model.fe, r.fe);
+    const double err_e = std::abs(e.kinetic + e.internal + e.hourglass - E0) / E0;
+    EXPECT_NE(r.c.model_cycles[0], r.c.model_cycles[1]) << "alone, the two models would take different cycles";
+    EXPECT_EQ(r.c.model_cycles_now[0], std::max(r.c.model_cycles[0], r.c.model_cycles[1])) << "joined, the most of them";
+    EXPECT_LT(worst_p, 1e-12);
+    EXPECT_LT(err_e, 0.02);
+    const std::string t = occ_test::current_test();
+    occ_test::record(t, "momentum, worst over the run", worst_p, 1e-12, "relative");
+    occ_test::record(t, "energy after vs before", err_e, 0.02, "relative");
+}
+
+// A shell master whose elements were meshed with opposite node orders is turned to agree with
+// its neighbours (warned); a Moebius strip cannot be (tests/malformed/contact_fe_fe_moebius.xml).
+TEST(ContactFeFe, ShellMasterIsOrientedConsistently) {
+    const std::string d = R"(  <CONTROL_ANALYSIS.TIME TIME_END="0.001" TIME_STEP="1e-5"/>
+  <SYSTEM.MODEL NAME="S">
+    <FE_MODEL NAME="F">
+      <TABLE TYPE="COORDINATE.CARTESIAN"><![CDATA[
+      | ID X Y Z |
+      1 0 0 0
+      2 0.01 0 0
+      3 0.02 0 0
+      4 0 0.01 0
+      5 0.01 0.01 0
+      6 0.02 0.01 0
+      ]]></TABLE>
+      <TABLE TYPE="ELEMENT.QUAD4"><![CDATA[
+      | ID PART N1 N2 N3 N4 |
+      1 1 1 2 5 4
+      2 1 2 5 6 3
+      ]]></TABLE>
+      <MATERIAL.ISOLIN NAME="Steel" DENSITY="7800" E="2.1e11" NU="0.3"/>
+      <PROPERTY.SHELL4 NAME="Prp" THICK="0.001"/>
+      <PART ID="1" NAME="Sheet" MATERIAL="Steel" PROPERTY="Prp"/>
+      <GROUP_FE NAME="Sheet_grp" PART_LIST="Sheet"/>
+    </FE_MODEL>
+  </SYSTEM.MODEL>
+  <CONTACT.FE_FE NAME="Self" MASTER_SURFACE="/S/F/Sheet_grp" SLAVE_SURFACE="/S/F/Sheet_grp"/>
+)";
+    const Model m = model_of(d, "oriented");
+    ASSERT_EQ(m.warnings.size(), 1u);
+    EXPECT_NE(m.warnings[0].find("1 shell segment(s)"), std::string::npos) << m.warnings[0];
+    const FeSurface& S = m.fe_surfaces.at(0);
+    auto normal = [&](size_t s) {
+        auto X = [&](int n) { return Vec3(m.fe.x0[3 * n], m.fe.x0[3 * n + 1], m.fe.x0[3 * n + 2]); };
+        const auto& g = S.segments[s];
+        return Vec3((X(g[2]) - X(g[0])).cross(X(g[3]) - X(g[1])));
+    };
+    EXPECT_GT(normal(0).dot(normal(1)), 0) << "the two shells must face the same way";
 }

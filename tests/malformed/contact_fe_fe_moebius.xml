@@ -1,0 +1,37 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<MADYMO RELEASE="R2021">
+  <CONTROL_ANALYSIS.TIME TIME_END="0.01" TIME_STEP="1e-5"/>
+  <SYSTEM.MODEL NAME="S">
+    <FE_MODEL NAME="Strip_fem">
+      <TABLE TYPE="COORDINATE.CARTESIAN"><![CDATA[
+      | ID X Y Z |
+      1 0.120000 0.000000 0.000000
+      2 0.080000 0.000000 -0.000000
+      3 0.058660 0.101603 0.010000
+      4 0.041340 0.071603 -0.010000
+      5 -0.055000 0.095263 0.017321
+      6 -0.045000 0.077942 -0.017321
+      7 -0.100000 0.000000 0.020000
+      8 -0.100000 0.000000 -0.020000
+      9 -0.045000 -0.077942 0.017321
+      10 -0.055000 -0.095263 -0.017321
+      11 0.041340 -0.071603 0.010000
+      12 0.058660 -0.101603 -0.010000
+      ]]></TABLE>
+      <TABLE TYPE="ELEMENT.QUAD4"><![CDATA[
+      | ID PART N1 N2 N3 N4 |
+      1 1 2 4 3 1
+      2 1 4 6 5 3
+      3 1 6 8 7 5
+      4 1 8 10 9 7
+      5 1 10 12 11 9
+      6 1 12 1 2 11
+      ]]></TABLE>
+      <MATERIAL.ISOLIN NAME="Steel" DENSITY="7800" E="2.1e11" NU="0.3"/>
+      <PROPERTY.SHELL4 NAME="Shell_prp" THICK="0.001"/>
+      <PART ID="1" NAME="Strip_prt" MATERIAL="Steel" PROPERTY="Shell_prp"/>
+      <GROUP_FE NAME="Strip_grp" PART_LIST="Strip_prt"/>
+    </FE_MODEL>
+  </SYSTEM.MODEL>
+  <CONTACT.FE_FE NAME="Fold" MASTER_SURFACE="/S/Strip_fem/Strip_grp" SLAVE_SURFACE="/S/Strip_fem/Strip_grp"/>
+</MADYMO>
