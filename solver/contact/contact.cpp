@@ -74,6 +74,23 @@ double friction_coefficient(const Model& model, const Contact& c, double speed) 
     return c.friction_function >= 0 ? model.functions[static_cast<size_t>(c.friction_function)](speed) : c.friction;
 }
 
+// CONTACT_MODEL=STRESS: the area over which an ellipsoid (semi-axes a b c, DEGREE 2) penetrates a
+// plane by d along its normal n. Its section by the plane n.x = h - d, h = h_E(n) = |A R^T n| (A =
+// diag(a, b, c)), is an ellipse of area pi a b c / h (1 - (h - d)^2 / h^2): the section at
+// distance t from the centre of {x^T M x <= 1} has area pi (1 - t^2 / (n^T M^-1 n)) /
+// sqrt(det M n^T M^-1 n). A sphere: pi (2 R d - d^2). Deeper than h (past the centre) the
+// largest section, at d = h, is kept: the force never falls as the body sinks.
+double section_area(const Model& model, const ContactPair& pair, const mb::MbState& st, const ContactPoint& cp) {
+    const Surface& M = model.surfaces[static_cast<size_t>(pair.master)];
+    const Surface& E = M.kind == SurfaceKind::Plane ? model.surfaces[static_cast<size_t>(pair.slave)] : M;
+    const Placed p = place(st, E);
+    const Vec3& a = E.semi_axis;
+    const double h = a.cwiseProduct(p.R.transpose() * cp.normal).norm();
+    const double d = std::min(cp.penetration, h);
+    const double kPi = 3.14159265358979323846;
+    return kPi * a.prod() / h * (2 * d / h - d * d / (h * h));
+}
+
 // Evaluates every pair at the stage in st, applies the loads, sets cs.last_power.
 void apply_contact_loads(const Model& model, mb::MbState& st, ContactState& cs) {
     for (auto* v : {&cs.load_force, &cs.load_torque}) std::fill(v->begin(), v->end(), Vec3::Zero());
@@ -106,8 +123,10 @@ void apply_contact_loads(const Model& model, mb::MbState& st, ContactState& cs) 
             const double vn = v_rel.dot(cp.normal);
             out.rate = -vn;
             if (cs.commit_now) mb::char_commit(ch, cs.history[i], cp.penetration);
-            const double Fn = std::max(0.0, mb::char_elastic(ch, cs.history[i], cp.penetration) +
-                                                mb::char_damping(model, ch, out.rate) + C.damp_coef * out.rate);
+            const double area = ch.stress ? section_area(model, pair, st, cp) : 1.0;
+            const double Fn = std::max(0.0, area * (mb::char_elastic(ch, cs.history[i], cp.penetration) +
+                                                    mb::char_damping(model, ch, out.rate)) +
+                                                C.damp_coef * out.rate);
             out.normal_force = Fn;
             Vec3 F = Fn * cp.normal;
             const Vec3 vt = v_rel - vn * cp.normal;

@@ -764,11 +764,17 @@ private:
                                  (type == "SLAVE" ? "slave" : "master") + " surface a CHAR (" + m_.where(src.loc) +
                                  "), or the contact a <CONTACT_FORCE.CHAR CHAR=\"...\"/>");
                 const Characteristic& ch = m_.characteristics[static_cast<size_t>(p.characteristic)];
-                if (ch.stress)
+                // STRESS needs the contact area: an ellipsoid's section by a plane is an ellipse of
+                // closed-form area (contact.cpp); a boxy body's, or two bodies' overlap, is not built
+                const Surface& E = M.kind == SurfaceKind::Plane ? S : M;
+                const bool plane_pair = M.kind == SurfaceKind::Plane || S.kind == SurfaceKind::Plane;
+                if (ch.stress && !(plane_pair && E.degree == 2))
                     ix_.fail(r, cf ? "" : "MASTER_SURFACE",
-                             "CHARACTERISTIC.CONTACT \"" + ch.name + "\" (" + m_.where(ch.loc) +
-                                 ") is a STRESS: between multibody surfaces the contact area is not built yet; give the "
-                                 "force against penetration (CONTACT_MODEL=\"FORCE\")");
+                             "CHARACTERISTIC.CONTACT \"" + ch.name + "\" (" + m_.where(ch.loc) + ") is a STRESS: the pair \"" +
+                                 M.name + "\" - \"" + S.name + "\" has no contact area built (" +
+                                 (plane_pair ? "\"" + E.name + "\" has DEGREE " + std::to_string(E.degree) + "; an ellipsoid of DEGREE 2 "
+                                             : std::string("two ellipsoids; an ellipsoid of DEGREE 2 against a plane ")) +
+                                 "has one); give the force against penetration (CONTACT_MODEL=\"FORCE\")");
                 C.pairs.push_back(p);
             }
         if (C.pairs.empty()) ix_.fail(r, "", "has no pair of surfaces that can touch");

@@ -142,7 +142,7 @@ const std::vector<Case> kCases = {
     {"contact_fe_master_is_group.xml", nullptr, 41, {"MASTER_SURFACE", "the FE group is the slave", "CONTACT.FE_FE"}},
     {"contact_fe_combined.xml", nullptr, 42, {"CONTACT_TYPE=\"COMBINED\"", "CONTACT.MB_MB only"}},
     {"contact_fe_bare_node_penalty.xml", nullptr, 41, {"node 1 of GROUP_FE", "no stiffness of its own", "FORCE characteristic"}},
-    {"contact_stress_between_bodies.xml", nullptr, 41, {"CONTACT.MB_MB \"Drop\"", "is a STRESS", "CONTACT_MODEL=\"FORCE\""}},
+    {"contact_stress_between_bodies.xml", nullptr, 41, {"CONTACT.MB_MB \"Drop\"", "is a STRESS", "has DEGREE 4", "CONTACT_MODEL=\"FORCE\""}},
     {"contact_fe_fe_master_no_segments.xml", nullptr, 42, {"CONTACT.FE_FE \"Fold\"", "has no segments", "a master needs a surface"}},
     {"contact_fe_fe_slave_is_surface.xml", nullptr, 41, {"CONTACT.FE_FE \"Fold\"", "SLAVE_SURFACE", "is a surface"}},
     {"contact_fe_fe_moebius.xml", nullptr, 33, {"GROUP_FE \"Strip_grp\"", "cannot be oriented", "Moebius"}},

@@ -341,3 +341,37 @@ TEST(ContactMb, FrictionFunctionOfTheSlidingSpeed) {
     EXPECT_LT(rel, 1e-3) << s.st.body_pos[0].x() << " m, closed form " << expect << " m";
     occ_test::record(occ_test::current_test(), "distance with mu(v) vs closed form", rel, 1e-3, "relative");
 }
+
+// CONTACT_MODEL=STRESS between a ball and a plane: the force is the stress times the section's
+// area, pi (2 R d - d^2) for a sphere (contact.cpp section_area). With a linear stress k d the
+// deepest penetration solves m g (h0 + d) = pi k (2 R d^3 / 3 - d^4 / 4) (energy, bisected here),
+// and the elastic ball comes back to h0. Tolerances as the FORCE drop above (1e-4), whose
+// arguments (RK4 inside the contact, the kinks at touching) hold for this smoother force.
+TEST(ContactMb, BallDroppedWithAStressCharacteristicPressesAsItsSectionSays) {
+    const double r = 0.05, h0 = 0.1, k = 2e9, m = 1, dt = 2e-5;
+    const std::string chr = occ::solver::testing::linear("ball_load", k) +
+                            "  <CHARACTERISTIC.CONTACT NAME=\"ball_chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"ball_load\"/>\n";
+    ContactStepper s(model_of(ball_deck(0.5, dt, r + h0, chr, 0, -kG), "ball_stress"));
+    auto work = [&](double d) { return kPi * k * (2 * r * d * d * d / 3 - d * d * d * d / 4) - m * kG * (h0 + d); };
+    double lo = 0, hi = r;
+    for (int i = 0; i < 200; ++i) (work(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
+    const double d = 0.5 * (lo + hi);
+    double deepest = 0, peak = -1, z_prev = r + h0;
+    bool bounced = false;
+    for (int i = 0; i < 25000; ++i) {
+        s.step(dt);
+        const double z = s.st.body_pos[0].z();
+        deepest = std::max(deepest, r - z);
+        if (z < r) bounced = true;
+        if (bounced && z > r) peak = std::max(peak, z - r);
+        if (bounced && z > r && z < z_prev && peak > 0) break;
+        z_prev = z;
+    }
+    ASSERT_TRUE(bounced);
+    const double e_d = std::abs(deepest - d) / d, e_h = std::abs(peak - h0) / h0;
+    EXPECT_LT(e_d, 1e-4) << "deepest " << deepest << " m, closed form " << d << " m";
+    EXPECT_LT(e_h, 1e-4) << "rebound " << peak << " m";
+    const std::string t = occ_test::current_test();
+    occ_test::record(t, "deepest penetration vs energy closed form", e_d, 1e-4, "relative");
+    occ_test::record(t, "rebound height vs drop height", e_h, 1e-4, "relative");
+}
