@@ -315,28 +315,46 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
         SegmentHit best_hit;
         Vec3 best_normal = Vec3::Zero();
         double best_depth = 0, best_align = -2;
-        for (const std::int32_t si : search.candidates(static_cast<int>(j))) {
+        auto consider = [&](std::int32_t si) {
+            // a cheap reject first: the node's distance from the plane of the segment's diagonals,
+            // less the corners' own distances from it (a warped quadrilateral), beyond the
+            // capture depth and the thicknesses
+            {
+                const auto& g = M.segments[static_cast<size_t>(si)];
+                const Vec3 x0 = node_x(fe, g[0]), x1 = node_x(fe, g[1]), x2 = node_x(fe, g[2]);
+                const Vec3 x3 = g[3] >= 0 ? node_x(fe, g[3]) : x2;
+                const Vec3 nrm = g[3] >= 0 ? Vec3((x2 - x0).cross(x3 - x1)) : Vec3((x1 - x0).cross(x2 - x0));
+                const double len = nrm.norm();
+                if (len > 0) {
+                    const Vec3 u = nrm / len, c = 0.25 * (x0 + x1 + x2 + x3);
+                    const double warp = std::max({std::abs(u.dot(x0 - c)), std::abs(u.dot(x1 - c)), std::abs(u.dot(x2 - c)),
+                                                  std::abs(u.dot(x3 - c))});
+                    if (std::abs(u.dot(x - c)) - warp > capture + 2 * (S.half_thickness[j] + M.segment_half_thickness[static_cast<size_t>(si)]))
+                        return;
+                }
+            }
             const auto s = static_cast<size_t>(si);
             const SegmentHit hit = node_segment(fe.x.data(), M.segments[s], x);
-            if (!hit.inside) continue;
+            if (!hit.inside) return;
             const double r = S.half_thickness[j] + M.segment_half_thickness[s];
             const bool two_sided = M.segment_half_thickness[s] > 0;
             // a shell pushes the node back to the side it touches from (kept while touching)
             const bool back = two_sided && (touching && si == slot.segment ? slot.guess.dot(hit.normal) < 0 : hit.gap < 0);
             const Vec3 n = back ? Vec3(-hit.normal) : hit.normal;
             const double depth = r - (back ? -hit.gap : hit.gap);
-            if (!(depth > 0) || depth > capture + r) continue;
+            if (!(depth > 0) || depth > capture + r) return;
             // Only segments that face the node: the push opposes the node's own outward normal
             // (a solid's surface node; a shell's node has two sides). Without it a node on the
             // plane of a side face (two blocks' edges aligned) would be pushed sideways, and in
             // self contact a node would push off its own surface's neighbours.
-            if (!(S.half_thickness[j] > 0) && !(cs.fe_node_normal[j].dot(n) < 0)) continue;
+            if (!(S.half_thickness[j] > 0) && !(cs.fe_node_normal[j].dot(n) < 0)) return;
             if (touching) {
                 // stay on the segment it touches; across an edge, the one whose normal turns least
                 const double align = si == slot.segment ? 2.0 : n.dot(slot.guess);
-                if (align <= best_align) continue;
+                if (align <= best_align) return;
                 best_align = align;
-            } else {
+            } else if (!start) {
+                // (at the first evaluation a penetration is an initial one: INITIAL_TYPE decides)
                 // a new contact only with a segment the node was in front of, within its bounds,
                 // at the previous cycle: x - dt (v_node - v_segment) is where the node was relative
                 // to the segment (v(n-1/2) moved both there; the previous cycle's length is this
@@ -346,14 +364,20 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
                     if (M.segments[s][static_cast<size_t>(q)] >= 0)
                         v_seg += hit.w[static_cast<size_t>(q)] * node_v(fe, M.segments[s][static_cast<size_t>(q)]);
                 const SegmentHit before = node_segment(fe.x.data(), M.segments[s], x - dt * (v_node - v_seg));
-                if (!before.inside || r - (back ? -before.gap : before.gap) > 0) continue;
-                if (best >= 0 && depth >= best_depth) continue;
+                if (!before.inside || r - (back ? -before.gap : before.gap) > 0) return;
+                if (best >= 0 && depth >= best_depth) return;
+            } else if (best >= 0 && depth >= best_depth) {
+                return;
             }
             best = si;
             best_hit = hit;
             best_normal = n;
             best_depth = depth;
-        }
+        };
+        // a touching node stays on its segment while it can: tried first, the rest only if not
+        if (touching) consider(slot.segment);
+        if (best_align < 2)
+            for (const std::int32_t si : search.candidates(static_cast<int>(j))) consider(si);
         NodeHit h;
         h.depth = best >= 0 ? best_depth : -1;
         h.normal = best_normal;
