@@ -592,3 +592,58 @@ TEST(ContactFeFe, ShellMasterIsOrientedConsistently) {
     };
     EXPECT_GT(normal(0).dot(normal(1)), 0) << "the two shells must face the same way";
 }
+
+namespace {
+
+// Two 4 x 4 SHELL4 sheets of 10 mm, 2 mm thick, 1 mm apart: every node of the upper one starts
+// 1 mm deep in the lower one. `initial` the INITIAL_TYPE.
+std::string overlapping_sheets(const std::string& initial) {
+    std::ostringstream o;
+    const int n = 4, nn = (n + 1) * (n + 1);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"1e-4\" TIME_STEP=\"1e-6\"/>\n"
+      << occ::solver::testing::function("stress", "0 0\n1 1e9\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"stress\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"F\">\n"
+      << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\">| ID X Y Z |\n";
+    for (int s = 0; s < 2; ++s)
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= n; ++i) o << s * nn + i + (n + 1) * j + 1 << " " << 0.01 * i << " " << 0.01 * j << " " << 0.001 * s << "\n";
+    o << "      </TABLE>\n      <TABLE TYPE=\"ELEMENT.QUAD4\">| ID PART N1 N2 N3 N4 |\n";
+    int e = 0;
+    for (int s = 0; s < 2; ++s)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const int a = s * nn + i + (n + 1) * j + 1;
+                o << ++e << " " << s + 1 << " " << a << " " << a + 1 << " " << a + n + 2 << " " << a + n + 1 << "\n";
+            }
+    o << "      </TABLE>\n      <MATERIAL.ISOLIN NAME=\"Steel\" DENSITY=\"7800\" E=\"2.1e11\" NU=\"0.3\"/>\n"
+      << "      <PROPERTY.SHELL4 NAME=\"Prp\" THICK=\"0.002\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"Lower\" MATERIAL=\"Steel\" PROPERTY=\"Prp\"/>\n"
+      << "      <PART ID=\"2\" NAME=\"Upper\" MATERIAL=\"Steel\" PROPERTY=\"Prp\"/>\n"
+      << "      <GROUP_FE NAME=\"Lower_grp\" PART_LIST=\"Lower\"/>\n      <GROUP_FE NAME=\"Upper_grp\" PART_LIST=\"Upper\"/>\n"
+      << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.FE_FE NAME=\"C\" MASTER_SURFACE=\"/S/F/Lower_grp\" SLAVE_SURFACE=\"/S/F/Upper_grp\" INITIAL_TYPE=\""
+      << initial << "\"><CONTACT_FORCE.CHAR CHAR=\"chr\"/></CONTACT.FE_FE>\n";
+    return o.str();
+}
+
+}  // namespace
+
+// INITIAL_TYPE with sheets that start 1 mm into each other: NONE pushes them apart at once, with
+// the characteristic's stress at 1 mm on every node (1e9 Pa/m x 1 mm x the sheet's 0.0016 m^2
+// = 1.6 kN in all); IGNORE leaves them alone (they never separate here, so never touch); REMOVE
+// starts from zero force (the 1 mm is the offset) and pushes only deeper than that.
+TEST(ContactFeFe, InitialPenetrationsFollowInitialType) {
+    double first[3];
+    const char* types[3] = {"NONE", "IGNORE", "REMOVE"};
+    for (int q = 0; q < 3; ++q) {
+        occ_test::HybridRun r(model_of(overlapping_sheets(types[q]), std::string("initial_") + types[q]));
+        r.step();
+        first[q] = r.cs.fe_resultant[0].z();
+    }
+    EXPECT_NEAR(first[0], 1e9 * 1e-3 * 0.04 * 0.04, 1e-6 * 1.6e3) << "NONE";
+    EXPECT_EQ(first[1], 0.0) << "IGNORE";
+    EXPECT_EQ(first[2], 0.0) << "REMOVE";
+    occ_test::record(occ_test::current_test(), "NONE: initial force vs the characteristic's (N)",
+                     std::abs(first[0] - 1.6e3), 1.6e-3, "N");
+}
