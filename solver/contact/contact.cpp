@@ -214,7 +214,7 @@ void step_with_contacts(const Model& model, mb::MbState& st, mb::RestraintState&
 }
 
 Vec3 contact_force(const Model& model, const ContactState& cs, int c) {
-    if (model.contacts[static_cast<size_t>(c)].kind == ContactKind::MbFe) return cs.fe_resultant[static_cast<size_t>(c)];
+    if (model.contacts[static_cast<size_t>(c)].kind != ContactKind::MbMb) return cs.fe_resultant[static_cast<size_t>(c)];
     Vec3 F = Vec3::Zero();
     for (int k = cs.first[static_cast<size_t>(c)]; k < cs.first[static_cast<size_t>(c) + 1]; ++k)
         F += cs.out[static_cast<size_t>(k)].force;

@@ -200,8 +200,8 @@ void node_spring(const Model& model, const Contact& C, int ci, double A, double 
 // A node's contact force at penetration delta > 0 along the unit normal n (pointing where the
 // node is pushed), with the node's velocity relative to the surface v_rel: the characteristic
 // ci (FORCE per node, STRESS x the node's area A; -1 the penalty from the node's mass m and its
-// elements' step dt_e), DAMP_COEF, friction. Commits the slot's history; adds its contact
-// spring to the node's (node_spring_add) for the step bound.
+// elements' step dt_e), DAMP_COEF, friction (capped for a free node of mass m). Commits the
+// slot's history; returns its contact spring in `spring` for the step bound (node_spring_add).
 // The contact springs on one node add up for its step bound (a foam node between the impactor
 // and a rib is in two contacts): summed here over the cycle, bounded at its end (fe_step_bounds).
 void node_spring_add(ContactState& cs, std::int32_t node, double m, double dt_e, double k, double c) {
@@ -213,9 +213,12 @@ void node_spring_add(ContactState& cs, std::int32_t node, double m, double dt_e,
     cs.fe_node_dt[n] = cs.fe_node_dt[n] == 0 ? dt_e : std::min(cs.fe_node_dt[n], dt_e);
 }
 
+struct Spring {
+    double k = 0, c = 0;   // the contact tangent and damping (zero where the node does not integrate)
+};
+
 Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, double delta, const Vec3& n,
-                const Vec3& v_rel, double A, double m, double dt_e, double dt, bool free, std::int32_t node,
-                ContactState& cs) {
+                const Vec3& v_rel, double A, double m, double dt_e, double dt, bool free, Spring& spring) {
     const double vn = v_rel.dot(n), rate = -vn;
     double Fn = C.damp_coef * rate;
     if (ci >= 0) {
@@ -227,11 +230,8 @@ Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, do
     } else {
         Fn += kPenaltyScale * m / (dt_e * dt_e) * delta;   // the element's own stiffness, a tenth of it
     }
-    if (free && m > 0 && std::isfinite(dt_e)) {
-        double k_t, c_t;
-        node_spring(model, C, ci, A, m, dt_e, delta, k_t, c_t);
-        node_spring_add(cs, node, m, dt_e, k_t, c_t);
-    }
+    spring = Spring{};
+    if (free && m > 0 && std::isfinite(dt_e)) node_spring(model, C, ci, A, m, dt_e, delta, spring.k, spring.c);
     if (!(Fn > 0)) return Vec3::Zero();   // never pulls
     Vec3 F = Fn * n;
     const Vec3 vt = v_rel - vn * n;
@@ -283,15 +283,8 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
     const Contact& C = model.contacts[ci];
     const FeSurface& M = model.fe_surfaces[static_cast<size_t>(C.fe_master)];
     const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
-    BucketSearch& search = cs.fe_search[ci];
-    if (start) {   // allocates once, at the contact's first evaluation
-        SurfaceMesh mesh;
-        mesh.segments = M.segments;
-        mesh.nodes = M.nodes;
-        search.init(mesh, S.nodes, C.self, SearchParams{}, fe.x.data());
-    } else {
-        search.update(fe.x.data());
-    }
+    BucketSearch& search = cs.fe_search[ci];   // built by init_fe_contact_steps
+    search.update(fe.x.data());
     const double capture = search.params().depth;
     {   // the slave surface's node normals (area-weighted; only their direction matters)
         std::fill(cs.fe_node_normal.begin(), cs.fe_node_normal.begin() + static_cast<std::ptrdiff_t>(S.nodes.size()), Vec3::Zero());
@@ -334,12 +327,15 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
                 }
             }
             const auto s = static_cast<size_t>(si);
-            const SegmentHit hit = node_segment(fe.x.data(), M.segments[s], x);
+            // its own segment, while touching, with 5 % of slack at the edges: a node sliding over
+            // a convex edge, or crossing one as it presses in, keeps its contact until a neighbour
+            // takes it (without, it would fall to no segment and, already penetrating, pass through)
+            const SegmentHit hit = node_segment(fe.x.data(), M.segments[s], x, touching && si == slot.segment ? 0.05 : 1e-6);
             if (!hit.inside) return;
             const double r = S.half_thickness[j] + M.segment_half_thickness[s];
             const bool two_sided = M.segment_half_thickness[s] > 0;
             // a shell pushes the node back to the side it touches from (kept while touching)
-            const bool back = two_sided && (touching && si == slot.segment ? slot.guess.dot(hit.normal) < 0 : hit.gap < 0);
+            const bool back = two_sided && (touching ? slot.guess.dot(hit.normal) < 0 : hit.gap < 0);
             const Vec3 n = back ? Vec3(-hit.normal) : hit.normal;
             const double depth = r - (back ? -hit.gap : hit.gap);
             if (!(depth > 0) || depth > capture + r) return;
@@ -347,7 +343,7 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
             // (a solid's surface node; a shell's node has two sides). Without it a node on the
             // plane of a side face (two blocks' edges aligned) would be pushed sideways, and in
             // self contact a node would push off its own surface's neighbours.
-            if (!(S.half_thickness[j] > 0) && !(cs.fe_node_normal[j].dot(n) < 0)) return;
+            if (!(S.half_thickness[j] > 0) && !cs.fe_node_normal[j].isZero(0) && !(cs.fe_node_normal[j].dot(n) < 0)) return;
             if (touching) {
                 // stay on the segment it touches; across an edge, the one whose normal turns least
                 const double align = si == slot.segment ? 2.0 : n.dot(slot.guess);
@@ -395,9 +391,23 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
                 if (mi > 0) m_eff = m_eff > 0 ? std::min(m_eff, mi) : mi;
             }
         const double dt_e = std::min(node_element_step(model, fe, S, j), segment_step(model, fe, M, static_cast<size_t>(best)));
-        const bool free = !fe.prescribed[static_cast<size_t>(node)];
+        // the step bound and the friction cap where either side integrates: the slave node, or the
+        // segment's free nodes (each under at most the whole spring: w_i <= 1)
+        bool any_free = !fe.prescribed[static_cast<size_t>(node)];
+        for (int i = 0; i < 4; ++i)
+            if (seg[static_cast<size_t>(i)] >= 0 && best_hit.w[static_cast<size_t>(i)] != 0)
+                any_free = any_free || !fe.prescribed[static_cast<size_t>(seg[static_cast<size_t>(i)])];
+        Spring spring;
         const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_normal, v_node - v_master, S.area[j],
-                                  m_eff, dt_e, dt, free, node, cs);
+                                  m_eff, dt_e, dt, any_free, spring);
+        if (spring.k + spring.c > 0) {
+            if (!fe.prescribed[static_cast<size_t>(node)]) node_spring_add(cs, node, m_eff, dt_e, spring.k, spring.c);
+            for (int i = 0; i < 4; ++i) {
+                const std::int32_t mn = seg[static_cast<size_t>(i)];
+                const double w = mn >= 0 ? best_hit.w[static_cast<size_t>(i)] : 0;
+                if (w > 0 && !fe.prescribed[static_cast<size_t>(mn)]) node_spring_add(cs, mn, m_eff, dt_e, w * spring.k, w * spring.c);
+            }
+        }
         if (F.isZero(0)) continue;
         push_force(fe, cs, node, F);
         for (int i = 0; i < 4; ++i)
@@ -415,16 +425,44 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
     cs.fe_dt_initial.assign(models, inf);
     cs.fe_dt_last.assign(models, inf);
     cs.fe_dt_now.assign(models, inf);
-    for (const Contact& C : model.contacts) {
+    for (size_t ci = 0; ci < model.contacts.size(); ++ci) {
+        const Contact& C = model.contacts[ci];
         if (C.kind == ContactKind::MbMb) continue;
         const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+        // FE_FE: the master's lightest node and shortest step join each slave node's (the force
+        // uses the smaller of the two sides')
+        double m_master = std::numeric_limits<double>::infinity(), dt_master = m_master;
+        if (C.kind == ContactKind::FeFe) {
+            const FeSurface& M = model.fe_surfaces[static_cast<size_t>(C.fe_master)];
+            for (const std::int32_t n : M.nodes)
+                if (model.fe.mass[static_cast<size_t>(n)] > 0) m_master = std::min(m_master, model.fe.mass[static_cast<size_t>(n)]);
+            for (size_t si = 0; si < M.segments.size(); ++si) dt_master = std::min(dt_master, segment_step(model, fe, M, si));
+            // The search, built once here (the time loop allocates nothing). Its capture depth
+            // takes the contact's thickness too: a node is seen before it reaches the shells'
+            // faces, else a thick shell would be met already penetrated and passed through.
+            SurfaceMesh mesh;
+            mesh.segments = M.segments;
+            mesh.nodes = M.nodes;
+            const double r = *std::max_element(S.half_thickness.begin(), S.half_thickness.end()) +
+                             (M.segment_half_thickness.empty() ? 0.0
+                                                               : *std::max_element(M.segment_half_thickness.begin(),
+                                                                                   M.segment_half_thickness.end()));
+            BucketSearch& search = cs.fe_search[ci];
+            search.init(mesh, S.nodes, C.self, SearchParams{}, fe.x.data());
+            if (r > 0) {
+                SearchParams p = search.params();
+                p.depth += r;
+                p.cell += 2 * r;
+                search.init(mesh, S.nodes, C.self, p, fe.x.data());
+            }
+        }
         const std::vector<ContactPair> own{ContactPair{-1, -1, C.characteristic}};
         const std::vector<ContactPair>& pairs = C.kind == ContactKind::FeFe ? own : C.pairs;
         double& bound = cs.fe_dt_initial[static_cast<size_t>(S.fe_model)];
         for (const ContactPair& pair : pairs)
             for (size_t j = 0; j < S.nodes.size(); ++j) {
                 const auto n = static_cast<size_t>(S.nodes[j]);
-                const double m = model.fe.mass[n], dt_e = node_element_step(model, fe, S, j);
+                const double m = std::min(model.fe.mass[n], m_master), dt_e = std::min(node_element_step(model, fe, S, j), dt_master);
                 if (fe.prescribed[n] || !(m > 0) || !std::isfinite(dt_e)) continue;   // it does not integrate
                 double k, c;
                 node_spring(model, C, pair.characteristic, S.area[j], m, dt_e, 0.0, k, c);
@@ -546,8 +584,11 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
                 const Vec3 v_rel = node_v(fe, node) - (M.vel + M.omega.cross(h.point - M.pos));
                 const auto n = static_cast<size_t>(node);
                 const bool free = !fe.prescribed[n];
-                const Vec3 F = node_force(model, C, pair.characteristic, slot, delta, h.normal, v_rel, S.area[j],
-                                          model.fe.mass[n], node_element_step(model, fe, S, j), dt, free, node, cs);
+                Spring spring;
+                const double mass = model.fe.mass[n], dt_e = node_element_step(model, fe, S, j);
+                const Vec3 F = node_force(model, C, pair.characteristic, slot, delta, h.normal, v_rel, S.area[j], mass, dt_e,
+                                          dt, free, spring);
+                if (free && spring.k + spring.c > 0) node_spring_add(cs, node, mass, dt_e, spring.k, spring.c);
                 if (F.isZero(0)) continue;
                 push_force(fe, cs, node, F);
                 resultant += F;

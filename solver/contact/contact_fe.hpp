@@ -54,8 +54,9 @@ void init_fe_contacts(const Model& model, ContactState& cs);
 // are far softer than one element.
 constexpr double kPenaltyScale = 1.0;
 
-// After fe::init: the bound of every FE model with every slave node touching at its
-// characteristic's initial tangent (the run's constant step starts inside it).
+// After fe::init (init_coupling calls it): builds the FE_FE searches (allocates; the cycles do
+// not) and the bound of every FE model with every slave node touching at its characteristic's
+// initial tangent (the run's constant step starts inside it).
 void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactState& cs);
 
 // The step the contacts allow FE model m: the initial bound and the last multibody step's

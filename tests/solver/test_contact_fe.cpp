@@ -647,3 +647,136 @@ TEST(ContactFeFe, InitialPenetrationsFollowInitialType) {
     occ_test::record(occ_test::current_test(), "NONE: initial force vs the characteristic's (N)",
                      std::abs(first[0] - 1.6e3), 1.6e-3, "N");
 }
+
+// The reaction goes to the segment's nodes by the projection's weights: the slave's force F at
+// x_s and -w_i F at the master nodes x_i have the moment (x_s - sum w_i x_i) x F = gap n x F, zero
+// for a frictionless contact (F along n) exactly when the weights reproduce the projection
+// point. The central difference keeps sum m x(n) x v(n+1/2) when the forces at x(n) have no
+// net moment, so angular momentum is conserved to round-off. Here the bars' meshes do not
+// match (2 x 2 against 3 x 3 elements across, the striker 2 mm off the axis), so the nodes
+// land inside the faces with weights of every kind; a wrong share would show as a moment.
+TEST(ContactFeFe, MismatchedMeshesExchangeAngularMomentumExactly) {
+    const double L = 0.06, a = 0.012, gap = 5e-4;
+    const fe::BoxMesh A = fe::box_mesh(6, 2, 2, {L, a, a}, {-L - gap, -a / 2 + 0.002, -a / 2});
+    const fe::BoxMesh B = fe::box_mesh(6, 3, 3, {L, a, a}, {0, -a / 2, -a / 2});
+    std::ostringstream o;
+    o.precision(17);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"0.002\" TIME_STEP=\"2e-6\" INT_MTH=\"EULER\"/>\n"
+      << occ::solver::testing::function("contact_stress", "0 0\n1 1e10\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"contact_stress\" DAMP_COEF=\"1e5\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"F\">\n"
+      << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
+    const int na = A.node_count();
+    for (int i = 0; i < na; ++i) o << "      " << i + 1 << " " << A.x[3 * i] << " " << A.x[3 * i + 1] << " " << A.x[3 * i + 2] << "\n";
+    for (int i = 0; i < B.node_count(); ++i)
+        o << "      " << na + i + 1 << " " << B.x[3 * i] << " " << B.x[3 * i + 1] << " " << B.x[3 * i + 2] << "\n";
+    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
+    int e = 0;
+    for (size_t k = 0; k < A.hexa.size() / 8; ++k) {
+        o << "      " << ++e << " 1";
+        for (int q = 0; q < 8; ++q) o << " " << A.hexa[8 * k + q] + 1;
+        o << "\n";
+    }
+    for (size_t k = 0; k < B.hexa.size() / 8; ++k) {
+        o << "      " << ++e << " 2";
+        for (int q = 0; q < 8; ++q) o << " " << B.hexa[8 * k + q] + 1 + na;
+        o << "\n";
+    }
+    o << "      ]]></TABLE>\n      <MATERIAL.ISOLIN NAME=\"Mat\" DENSITY=\"1000\" E=\"1e7\" NU=\"0.3\"/>\n"
+      << "      <PROPERTY.SOLID8 NAME=\"Prp\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"A_prt\" MATERIAL=\"Mat\" PROPERTY=\"Prp\"/>\n"
+      << "      <PART ID=\"2\" NAME=\"B_prt\" MATERIAL=\"Mat\" PROPERTY=\"Prp\"/>\n"
+      << "      <GROUP_FE NAME=\"A_grp\" PART_LIST=\"A_prt\"/>\n      <GROUP_FE NAME=\"B_grp\" PART_LIST=\"B_prt\"/>\n"
+      << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.FE_FE NAME=\"Bump\" MASTER_SURFACE=\"/S/F/B_grp\" SLAVE_SURFACE=\"/S/F/A_grp\">"
+      << "<CONTACT_FORCE.CHAR CHAR=\"chr\"/></CONTACT.FE_FE>\n";
+    occ_test::HybridRun r(model_of(o.str(), "mismatched"));
+    for (int i = 0; i < na; ++i) r.fe.v[3 * static_cast<size_t>(i)] = 1;
+    auto angular = [&] {
+        Vec3 l = Vec3::Zero();
+        for (size_t i = 0; i < r.model.fe.node_ids.size(); ++i)
+            l += r.model.fe.mass[i] * Vec3(r.fe.x[3 * i], r.fe.x[3 * i + 1], r.fe.x[3 * i + 2])
+                                          .cross(Vec3(r.fe.v[3 * i], r.fe.v[3 * i + 1], r.fe.v[3 * i + 2]));
+        return l;
+    };
+    const Vec3 l0 = angular();
+    double worst = 0, touched = 0, odd_weights = 0;
+    for (int i = 0; i < 1000; ++i) {
+        r.step();
+        worst = std::max(worst, (angular() - l0).norm() / l0.norm());
+        touched = std::max(touched, r.cs.fe_resultant[0].norm());
+        // a master force that is neither the whole nor nothing: a weight strictly inside (0, 1)
+        for (size_t k = 0; k + 1 < r.cs.fe_forced.size(); ++k)
+            if (r.cs.fe_forced[k].norm() > 0) {
+                const double ratio = r.cs.fe_forced[k + 1].norm() / r.cs.fe_forced[k].norm();
+                if (ratio > 0.01 && ratio < 0.99) odd_weights = 1;
+            }
+    }
+    ASSERT_GT(touched, 1.0) << "the bars never touched";
+    EXPECT_EQ(odd_weights, 1.0) << "no node landed inside a face: the weights were not exercised";
+    EXPECT_LT(worst, 1e-12) << "angular momentum drifted";
+    occ_test::record(occ_test::current_test(), "angular momentum, worst over the run", worst, 1e-12, "relative");
+}
+
+// A rubber cube (four 5 mm elements across) falls at 1 m/s onto a fixed steel sheet of shells
+// (5 mm elements) of thickness T: the cube's nodes touch the sheet's face at T / 2 above its
+// mid-surface and are stopped there, for a thin and for thick sheets (the search's capture
+// depth takes the thicknesses in: a sheet thicker than it would be met already penetrated and
+// passed through). Bound: the cube's lowest node stays above T / 2 less 0.5 mm (a tenth of an
+// element; the contact's stiffness 1e10 Pa/m gives about 0.01 mm at the cube's deceleration),
+// and the cube leaves upwards.
+TEST(ContactFeFe, ShellThicknessHoldsASolidAtItsFace) {
+    for (const double T : {0.002, 0.006, 0.01}) {
+        const fe::BoxMesh cube = fe::box_mesh(4, 4, 4, {0.02, 0.02, 0.02}, {0.005, 0.005, T / 2 + 0.001});
+        const int nc = cube.node_count(), ns = 7 * 7;
+        std::ostringstream o;
+        o.precision(17);
+        o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"0.004\" TIME_STEP=\"2e-6\" INT_MTH=\"EULER\"/>\n"
+          << occ::solver::testing::function("contact_stress", "0 0\n1 1e10\n")
+          << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"contact_stress\" DAMP_COEF=\"1e5\"/>\n"
+          << "  <SYSTEM.MODEL NAME=\"S\">\n    <BODY.RIGID NAME=\"Ground\" MASS=\"1\" INERTIA=\"1 1 1 0 0 0\"/>\n"
+          << "    <JOINT.BRAC NAME=\"Fix\"><CRDSYS_OBJECT_2.MB BODY=\"Ground\"/></JOINT.BRAC>\n    <FE_MODEL NAME=\"F\">\n"
+          << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
+        for (int i = 0; i < nc; ++i) o << "      " << i + 1 << " " << cube.x[3 * i] << " " << cube.x[3 * i + 1] << " " << cube.x[3 * i + 2] << "\n";
+        for (int j = 0; j < 7; ++j)
+            for (int i = 0; i < 7; ++i) o << "      " << nc + i + 7 * j + 1 << " " << 0.005 * i << " " << 0.005 * j << " 0\n";
+        o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
+        for (size_t k = 0; k < cube.hexa.size() / 8; ++k) {
+            o << "      " << k + 1 << " 1";
+            for (int q = 0; q < 8; ++q) o << " " << cube.hexa[8 * k + q] + 1;
+            o << "\n";
+        }
+        o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.QUAD4\"><![CDATA[\n      | ID PART N1 N2 N3 N4 |\n";
+        int e = 100;
+        std::string sheet_nodes;
+        for (int j = 0; j < 6; ++j)
+            for (int i = 0; i < 6; ++i) {
+                const int a = nc + i + 7 * j + 1;
+                o << "      " << ++e << " 2 " << a << " " << a + 1 << " " << a + 8 << " " << a + 7 << "\n";
+            }
+        for (int k = 0; k < ns; ++k) sheet_nodes += (k ? " " : "") + std::to_string(nc + k + 1);
+        o << "      ]]></TABLE>\n      <MATERIAL.ISOLIN NAME=\"Rubber\" DENSITY=\"1000\" E=\"1e6\" NU=\"0.3\"/>\n"
+          << "      <MATERIAL.ISOLIN NAME=\"Steel\" DENSITY=\"7800\" E=\"2.1e11\" NU=\"0.3\"/>\n"
+          << "      <PROPERTY.SOLID8 NAME=\"Solid\"/>\n      <PROPERTY.SHELL4 NAME=\"Sheet\" THICK=\"" << T << "\"/>\n"
+          << "      <PART ID=\"1\" NAME=\"Cube\" MATERIAL=\"Rubber\" PROPERTY=\"Solid\"/>\n"
+          << "      <PART ID=\"2\" NAME=\"Plate\" MATERIAL=\"Steel\" PROPERTY=\"Sheet\"/>\n"
+          << "      <GROUP_FE NAME=\"Cube_grp\" PART_LIST=\"Cube\"/>\n      <GROUP_FE NAME=\"Plate_grp\" PART_LIST=\"Plate\"/>\n"
+          << "      <SUPPORT NAME=\"Fix_sup\" BODY=\"Ground\" NODE_LIST=\"" << sheet_nodes << "\"/>\n"
+          << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+          << "  <CONTACT.FE_FE NAME=\"Drop\" MASTER_SURFACE=\"/S/F/Plate_grp\" SLAVE_SURFACE=\"/S/F/Cube_grp\">"
+          << "<CONTACT_FORCE.CHAR CHAR=\"chr\"/></CONTACT.FE_FE>\n";
+        occ_test::HybridRun r(model_of(o.str(), "shell_thickness"));
+        for (int i = 0; i < nc; ++i) r.fe.v[3 * static_cast<size_t>(i) + 2] = -1;
+        double lowest = 1;
+        for (int i = 0; i < 2000; ++i) {
+            r.step();
+            for (int k = 0; k < nc; ++k) lowest = std::min(lowest, r.fe.x[3 * static_cast<size_t>(k) + 2]);
+        }
+        double pz = 0, m = 0;
+        for (int k = 0; k < nc; ++k) pz += r.model.fe.mass[static_cast<size_t>(k)] * r.fe.v[3 * static_cast<size_t>(k) + 2], m += r.model.fe.mass[static_cast<size_t>(k)];
+        EXPECT_GT(lowest, T / 2 - 5e-4) << "T = " << T << ": the cube went down to " << lowest << " m";
+        EXPECT_GT(pz / m, 0) << "T = " << T << ": the cube did not bounce";
+        occ_test::record(occ_test::current_test() + ".T" + std::to_string(static_cast<int>(std::lround(T * 1000))) + "mm",
+                         "deepest below the sheet's face (m)", std::max(0.0, T / 2 - lowest), 5e-4, "m");
+    }
+}
