@@ -780,3 +780,41 @@ TEST(ContactFeFe, ShellThicknessHoldsASolidAtItsFace) {
                          "deepest below the sheet's face (m)", std::max(0.0, T / 2 - lowest), 5e-4, "m");
     }
 }
+
+// Friction on FE nodes: a stiff rubber cube resting on a plane tilted by 30 degrees (gravity
+// tilted instead) with mu = 0.2 slides with g (sin a - mu cos a), as a rigid block does. The
+// contact is damped (the nodes settle onto their springs within a millisecond) and the cube
+// is stiff (its sag under its weight, 1e-6 m, moves nothing). Tolerance 1 % on the distance
+// after 0.1 s: the regularisation's start-up (kFrictionSlip, as for MB_MB: 1e-3 of the distance)
+// and the settling's first millisecond, when the normal force still rings (measured below).
+TEST(ContactMbFe, RubberCubeSlidesDownATiltedPlaneAsCoulombSays) {
+    const double a = 30 * 3.14159265358979323846 / 180, mu = 0.2, T = 0.1, h = 1e-5;
+    const fe::BoxMesh cube = fe::box_mesh(3, 3, 3, {0.03, 0.03, 0.03}, {-0.015, -0.015, 0});
+    std::ostringstream o;
+    o.precision(17);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"" << T << "\" TIME_STEP=\"" << h << "\" INT_MTH=\"EULER\"/>\n"
+      << occ::solver::testing::constant("gx", 9.81 * std::sin(a)) << occ::solver::testing::constant("gz", -9.81 * std::cos(a))
+      << occ::solver::testing::function("contact_stress", "0 0\n1 1e9\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"contact_stress\" DAMP_COEF=\"2e5\"/>\n"
+      << "  <SYSTEM.REF_SPACE NAME=\"Ground\">\n"
+      << "    <SURFACE.PLANE NAME=\"Floor\" POINT_1=\"-1 -1 0\" POINT_2=\"1 -1 0\" POINT_3=\"-1 1 0\"/>\n  </SYSTEM.REF_SPACE>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"F\">\n" << occ_test::box_tables(cube)
+      << "      <MATERIAL.ISOLIN NAME=\"Rubber\" DENSITY=\"1000\" E=\"1e8\" NU=\"0.3\"/>\n"
+      << "      <PROPERTY.SOLID8 NAME=\"Prp\"/>\n      <PART ID=\"1\" NAME=\"Cube\" MATERIAL=\"Rubber\" PROPERTY=\"Prp\"/>\n"
+      << "      <GROUP_FE NAME=\"Cube_grp\" PART_LIST=\"Cube\"/>\n    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <LOAD.SYSTEM_ACC AX_FUNC=\"gx\" AZ_FUNC=\"gz\" SYSTEM_LIST=\"S\"/>\n"
+      << "  <CONTACT.MB_FE NAME=\"Slide\" MASTER_SURFACE=\"/Ground/Floor\" SLAVE_SURFACE=\"/S/F/Cube_grp\" FRIC_COEF=\"" << mu
+      << "\"><CONTACT_FORCE.CHAR CHAR=\"chr\"/></CONTACT.MB_FE>\n";
+    occ_test::HybridRun r(model_of(o.str(), "slide"));
+    auto centre_x = [&] {
+        double s = 0, m = 0;
+        for (size_t i = 0; i < r.model.fe.node_ids.size(); ++i) s += r.model.fe.mass[i] * r.fe.x[3 * i], m += r.model.fe.mass[i];
+        return s / m;
+    };
+    const double x0 = centre_x();
+    for (long i = 0; i < std::llround(T / h); ++i) r.step();
+    const double expected = 0.5 * 9.81 * (std::sin(a) - mu * std::cos(a)) * T * T;
+    const double err = std::abs(centre_x() - x0 - expected) / expected;
+    EXPECT_LT(err, 0.01) << "slid " << centre_x() - x0 << " m, Coulomb " << expected << " m";
+    occ_test::record(occ_test::current_test(), "distance after 0.1 s vs g (sin a - mu cos a) t^2 / 2", err, 0.01, "relative");
+}
