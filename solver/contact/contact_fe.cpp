@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "solver/contact/placement.hpp"
 #include "solver/mb/multibody.hpp"
@@ -284,6 +285,8 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
     const FeSurface& M = model.fe_surfaces[static_cast<size_t>(C.fe_master)];
     const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
     BucketSearch& search = cs.fe_search[ci];   // built by init_fe_contact_steps
+    if (search.slave_count() != static_cast<int>(S.nodes.size()))
+        throw std::logic_error("CONTACT.FE_FE \"" + C.name + "\": its search was not built (init_coupling needs the contact state)");
     search.update(fe.x.data());
     const double capture = search.params().depth;
     {   // the slave surface's node normals (area-weighted; only their direction matters)
