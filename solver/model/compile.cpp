@@ -616,11 +616,12 @@ private:
         m_.characteristics.push_back(std::move(c));
     }
 
-    int characteristic_ref(const Record& r, const char* attr) {
+    // The characteristic `attr` names, which must be a `keyword` (-1 when the attribute is absent).
+    int characteristic_ref(const Record& r, const char* attr, const char* keyword = "CHARACTERISTIC.LOAD") {
         const Record* c = ix_.ref(r, attr);
         if (!c) return -1;
-        if (c->keyword != "CHARACTERISTIC.LOAD")
-            ix_.fail(r, attr, "needs a CHARACTERISTIC.LOAD (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
+        if (c->keyword != keyword)
+            ix_.fail(r, attr, std::string("needs a ") + keyword + " (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
         return characteristic_index_.at(c);
     }
 
@@ -644,11 +645,13 @@ private:
     }
 
     int contact_characteristic_ref(const Record& r, const char* attr) {
-        const Record* c = ix_.ref(r, attr);
-        if (!c) return -1;
-        if (c->keyword != "CHARACTERISTIC.CONTACT")
-            ix_.fail(r, attr, "needs a CHARACTERISTIC.CONTACT (" + ix_.deck().where(*c) + " is " + c->keyword + ")");
-        return characteristic_index_.at(c);
+        return characteristic_ref(r, attr, "CHARACTERISTIC.CONTACT");
+    }
+
+    InitialPenetration initial_type(const Record& r) {
+        const std::string init = ix_.str(r, "INITIAL_TYPE");
+        return init == "IGNORE" ? InitialPenetration::Ignore
+               : init == "REMOVE" ? InitialPenetration::Remove : InitialPenetration::None;
     }
 
     void surface(const Record& r) {
@@ -804,9 +807,7 @@ private:
     // own stiffness) the penalty stiffness of the slave's material (-1).
     void contact_mb_fe(const Record& r, Contact C) {
         C.kind = ContactKind::MbFe;
-        const std::string init = ix_.str(r, "INITIAL_TYPE");
-        C.initial = init == "IGNORE" ? InitialPenetration::Ignore
-                    : init == "REMOVE" ? InitialPenetration::Remove : InitialPenetration::None;
+        C.initial = initial_type(r);
         const Record* sl = ix_.ref(r, "SLAVE_SURFACE");
         if (sl->keyword != "GROUP_FE")
             ix_.fail(r, "SLAVE_SURFACE", "needs a GROUP_FE, the FE nodes that touch (" + ix_.deck().where(*sl) + " is " +
@@ -851,9 +852,7 @@ private:
     // elements' penalty (FE groups carry no CHAR of their own).
     void contact_fe_fe(const Record& r, Contact C) {
         C.kind = ContactKind::FeFe;
-        const std::string init = ix_.str(r, "INITIAL_TYPE");
-        C.initial = init == "IGNORE" ? InitialPenetration::Ignore
-                    : init == "REMOVE" ? InitialPenetration::Remove : InitialPenetration::None;
+        C.initial = initial_type(r);
         const Record* side[2] = {ix_.ref(r, "MASTER_SURFACE"), ix_.ref(r, "SLAVE_SURFACE")};
         for (int i = 0; i < 2; ++i)
             if (side[i]->keyword != "GROUP_FE")

@@ -75,6 +75,27 @@ std::string characteristic(double k, double k_unload) {
     return c + b;
 }
 
+// Steps a ball of radius r dropped from h0 above a floor at z = 0 until past the top of its
+// first rebound: its deepest penetration and the rebound's height above touching.
+struct Drop {
+    double deepest = 0, peak = -1;
+    bool bounced = false;
+};
+Drop drop_and_rebound(ContactStepper& s, double r, double h0, double dt) {
+    Drop d;
+    double z_prev = r + h0;
+    for (int i = 0; i < 25000; ++i) {
+        s.step(dt);
+        const double z = s.st.body_pos[0].z();
+        d.deepest = std::max(d.deepest, r - z);
+        if (z < r) d.bounced = true;
+        if (d.bounced && z > r) d.peak = std::max(d.peak, z - r);
+        if (d.bounced && z > r && z < z_prev && d.peak > 0) break;   // past the rebound's top
+        z_prev = z;
+    }
+    return d;
+}
+
 }  // namespace
 
 // Dropped from h0 = 0.1 m above touching onto a linear characteristic k = 1e5 N/m. Closed form
@@ -98,18 +119,9 @@ TEST(ContactMb, BallDroppedOnAPlaneReboundsToTheHeightItsHysteresisLeaves) {
             const double ds = d - k * d / ku;
             expect = ((k * d) * (k * d) / (2 * ku) - m * kG * (d - ds)) / (m * kG) - ds;
         }
-        double deepest = 0, peak = -1, z_prev = r + h0;
-        bool bounced = false;
-        for (int i = 0; i < 25000; ++i) {
-            s.step(dt);
-            const double z = s.st.body_pos[0].z();
-            deepest = std::max(deepest, r - z);
-            if (z < r) bounced = true;
-            if (bounced && z > r) peak = std::max(peak, z - r);
-            if (bounced && z > r && z < z_prev && peak > 0) break;   // past the rebound's top
-            z_prev = z;
-        }
-        ASSERT_TRUE(bounced);
+        const Drop drop = drop_and_rebound(s, r, h0, dt);
+        const double deepest = drop.deepest, peak = drop.peak;
+        ASSERT_TRUE(drop.bounced);
         EXPECT_NEAR(deepest, d, 1e-4 * d) << "k_u " << ku;
         const double rel = std::abs(peak - expect) / expect;
         EXPECT_LT(rel, 1e-4) << "k_u " << ku << ": rebound " << peak << " m, closed form " << expect << " m";
@@ -356,18 +368,9 @@ TEST(ContactMb, BallDroppedWithAStressCharacteristicPressesAsItsSectionSays) {
     double lo = 0, hi = r;
     for (int i = 0; i < 200; ++i) (work(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
     const double d = 0.5 * (lo + hi);
-    double deepest = 0, peak = -1, z_prev = r + h0;
-    bool bounced = false;
-    for (int i = 0; i < 25000; ++i) {
-        s.step(dt);
-        const double z = s.st.body_pos[0].z();
-        deepest = std::max(deepest, r - z);
-        if (z < r) bounced = true;
-        if (bounced && z > r) peak = std::max(peak, z - r);
-        if (bounced && z > r && z < z_prev && peak > 0) break;
-        z_prev = z;
-    }
-    ASSERT_TRUE(bounced);
+    const Drop drop = drop_and_rebound(s, r, h0, dt);
+    const double deepest = drop.deepest, peak = drop.peak;
+    ASSERT_TRUE(drop.bounced);
     const double e_d = std::abs(deepest - d) / d, e_h = std::abs(peak - h0) / h0;
     EXPECT_LT(e_d, 1e-4) << "deepest " << deepest << " m, closed form " << d << " m";
     EXPECT_LT(e_h, 1e-4) << "rebound " << peak << " m";
