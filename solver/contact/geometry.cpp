@@ -75,17 +75,51 @@ double evaluate(const Ellipsoid& e, const Vec3& d, Vec3* x_out, Mat3* H) {
     return h;
 }
 
-// g(d) of a pair, its derivatives, and its minimisation from one start.
+// The cylinder's h, x and H (geometry.hpp).
+double evaluate(const Cylinder& c, const Vec3& d, Vec3* x_out, Mat3* H) {
+    const double rho = std::hypot(d[1], d[2]);
+    const double h = c.half_length * std::abs(d[0]) + c.radius * rho;
+    if (x_out) {
+        const double sx = d[0] > 0 ? 1.0 : d[0] < 0 ? -1.0 : 0.0;   // on the side: the segment's middle
+        *x_out = rho > 0 ? Vec3(c.half_length * sx, c.radius * d[1] / rho, c.radius * d[2] / rho)
+                         : Vec3(c.half_length * sx, 0, 0);           // on an end: the face's centre
+    }
+    if (H) {
+        const double floor = 1e-6 * d.norm();
+        H->setZero();
+        if (rho > floor) {
+            const double qy = d[1] / rho, qz = d[2] / rho;
+            (*H)(1, 1) = 1 - qy * qy;
+            (*H)(2, 2) = 1 - qz * qz;
+            (*H)(1, 2) = (*H)(2, 1) = -qy * qz;
+            *H *= c.radius / rho;
+        } else if (floor > 0) {   // frozen: the disc's curvature at |d_yz| = floor, any tangent
+            (*H)(1, 1) = (*H)(2, 2) = c.radius / floor;
+        }
+    }
+    return h;
+}
+
+// The radius of a ball around the centre that holds the body.
+double reach_of(const Ellipsoid& e) { return e.degree == 2 ? e.semi_axis.maxCoeff() : e.semi_axis.norm(); }
+double reach_of(const Cylinder& c) { return std::hypot(c.radius, c.half_length); }
+
+// g(d) of a pair, its derivatives, and its minimisation from one start. The master is an
+// ellipsoid or a cylinder, the slave an ellipsoid.
+template <class Master>
 struct Pair {
     const Mat3 &Rm, &Rs;
-    const Ellipsoid &em, &es;
+    const Master& em;
+    const Ellipsoid& es;
     Vec3 D;                          // cs - cm
     double L;                        // the size of g's terms, for round-off
 
-    Pair(const Mat3& Rm_, const Mat3& Rs_, const Ellipsoid& em_, const Ellipsoid& es_, const Vec3& D_)
-        : Rm(Rm_), Rs(Rs_), em(em_), es(es_), D(D_), L(em.semi_axis.maxCoeff() + es.semi_axis.maxCoeff() + D.norm()) {}
+    Pair(const Mat3& Rm_, const Mat3& Rs_, const Master& em_, const Ellipsoid& es_, const Vec3& D_)
+        : Rm(Rm_), Rs(Rs_), em(em_), es(es_), D(D_), L(reach_of(em) + reach_of(es) + D.norm()) {}
 
-    double g(const Vec3& d) const { return support(em, Rm.transpose() * d) + support(es, -(Rs.transpose() * d)) - d.dot(D); }
+    double g(const Vec3& d) const {
+        return evaluate(em, Rm.transpose() * d, nullptr, nullptr) + support(es, -(Rs.transpose() * d)) - d.dot(D);
+    }
 
     double g(const Vec3& d, Vec3& xm, Vec3& xs, Vec3& grad, Mat3& hess) const {
         Mat3 Hm, Hs;
@@ -148,6 +182,16 @@ Vec3 support_point(const Ellipsoid& e, const Vec3& d) {
 
 double support_hessian(const Ellipsoid& e, const Vec3& d, Vec3& x, Mat3& H) { return evaluate(e, d, &x, &H); }
 
+double support(const Cylinder& c, const Vec3& d) { return evaluate(c, d, nullptr, nullptr); }
+
+Vec3 support_point(const Cylinder& c, const Vec3& d) {
+    Vec3 x;
+    evaluate(c, d, &x, nullptr);
+    return x;
+}
+
+double support_hessian(const Cylinder& c, const Vec3& d, Vec3& x, Mat3& H) { return evaluate(c, d, &x, &H); }
+
 ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, const Vec3& p1, const Vec3& e1,
                              const Vec3& e2) {
     ContactPoint cp;
@@ -175,8 +219,7 @@ ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid
     // centres n separates them, g(n) < 0 is a lower bound of the gap (as the header promises)
     // and the support points along it are the surface points: no Newton step is needed.
     const Vec3 dc = cs - cm;
-    auto radius = [](const Ellipsoid& e) { return e.degree == 2 ? e.semi_axis.maxCoeff() : e.semi_axis.norm(); };
-    const double reach = radius(em) + radius(es), dist2 = dc.squaredNorm();
+    const double reach = reach_of(em) + reach_of(es), dist2 = dc.squaredNorm();
     if (dist2 > reach * reach) {
         ContactPoint apart;
         apart.normal = dc / std::sqrt(dist2);
@@ -186,8 +229,8 @@ ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid
         apart.point_slave = cs + Rs * support_point(es, ds);
         return apart;
     }
-    const Pair pair(Rm, Rs, em, es, dc);
-    Pair::Min best{std::numeric_limits<double>::infinity(), Vec3::UnitX(), Vec3::Zero(), Vec3::Zero()};
+    const Pair<Ellipsoid> pair(Rm, Rs, em, es, dc);
+    Pair<Ellipsoid>::Min best{std::numeric_limits<double>::infinity(), Vec3::UnitX(), Vec3::Zero(), Vec3::Zero()};
     if (guess.squaredNorm() > 0) {
         best = pair.minimise(guess.normalized(), kMaxNewton);
     } else {
@@ -209,7 +252,7 @@ ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid
                 if (c.norm() < 1e-6) continue;   // parallel axes: their faces are seeds already
                 d = (i % 2 ? 1.0 : -1.0) * c.normalized();
             }
-            const Pair::Min m = pair.minimise(d, kScanSteps);
+            const Pair<Ellipsoid>::Min m = pair.minimise(d, kScanSteps);
             if (m.g < best.g) best = m;
         }
         if (best.g >= 0) best = pair.minimise(best.d, kMaxNewton);
@@ -227,6 +270,243 @@ ContactPoint point_in_ellipsoid(const Vec3& c, const Mat3& R, const Ellipsoid& e
                                 double radius) {
     const Ellipsoid ball{Vec3::Constant(radius), 2};
     return ellipsoid_ellipsoid(c, R, e, p, Mat3::Identity(), ball, guess);
+}
+
+// ---- cylinders ---------------------------------------------------------------------------------
+
+namespace {
+
+// Gauss-Legendre, 8 points on [-1, 1] (Abramowitz & Stegun 25.4.30).
+constexpr double kGaussX[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+constexpr double kGaussW[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+
+// The part y < t of a disc of radius r (a circular segment): its area and its first moment about
+// the line y = 0,
+//   A(t) = r^2 (pi - acos(t / r)) + t sqrt(r^2 - t^2),   M(t) = -(2/3) (r^2 - t^2)^(3/2),
+// so dA/dt is the chord 2 sqrt(r^2 - t^2); t clamped to [-r, r].
+void disc_segment(double r, double t, double& area, double& moment) {
+    const double kPi = 3.14159265358979323846;
+    t = std::clamp(t, -r, r);
+    const double c = std::sqrt(std::max(0.0, r * r - t * t));
+    area = r * r * (kPi - std::acos(t / r)) + t * c;
+    moment = -2.0 / 3.0 * c * c * c;
+}
+
+// Apart beyond the bounding balls: the line of centres separates the pair (ellipsoid_ellipsoid).
+template <class Master>
+bool apart_by_reach(const Vec3& cm, const Mat3& Rm, const Master& em, const Vec3& cs, const Mat3& Rs, const Ellipsoid& es,
+                    ContactPoint& apart) {
+    const Vec3 dc = cs - cm;
+    const double reach = reach_of(em) + reach_of(es), dist2 = dc.squaredNorm();
+    if (!(dist2 > reach * reach)) return false;
+    apart = ContactPoint{};
+    apart.normal = dc / std::sqrt(dist2);
+    const Vec3 dm = Rm.transpose() * apart.normal, ds = -(Rs.transpose() * apart.normal);
+    Vec3 xm, xs;
+    apart.penetration = evaluate(em, dm, &xm, nullptr) + evaluate(es, ds, &xs, nullptr) - apart.normal.dot(dc);
+    apart.point_master = cm + Rm * xm;
+    apart.point_slave = cs + Rs * xs;
+    return true;
+}
+
+using CylinderPair = Pair<Cylinder>;
+
+// The least g on the great circle normal to the cylinder's axis, d(psi) = cos psi u + sin psi v
+// (u, v its local y and z): there h_C = r, so g = r + h_E(-Rs^T d) - d.D is smooth, with
+//   g' = grad f . t,  g'' = t^T (Rs H_E Rs^T) t - grad f . d,   grad f = -Rs x_E - D,
+// t = d'(psi). Newton (a gradient step where g'' <= 0), capped at 0.5 rad, with Armijo.
+CylinderPair::Min equator_minimum(const CylinderPair& P, const Vec3& guess) {
+    const Vec3 u = P.Rm.col(1), v = P.Rm.col(2);
+    auto dir = [&](double psi) { return Vec3(std::cos(psi) * u + std::sin(psi) * v); };
+    double psi = 0;
+    if (std::hypot(guess.dot(u), guess.dot(v)) > 1e-3 * guess.norm()) {
+        psi = std::atan2(guess.dot(v), guess.dot(u));
+    } else {   // no usable start: the best of 16 samples
+        double least = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 16; ++i) {
+            const double a = 2 * 3.14159265358979323846 * i / 16, gi = P.g(dir(a));
+            if (gi < least) least = gi, psi = a;
+        }
+    }
+    Vec3 d = dir(psi);
+    double g = P.g(d);
+    for (int it = 0; it < kMaxNewton; ++it) {
+        Vec3 xs;
+        Mat3 Hs;
+        evaluate(P.es, -(P.Rs.transpose() * d), &xs, &Hs);
+        const Vec3 grad = -(P.Rs * xs) - P.D, t = -std::sin(psi) * u + std::cos(psi) * v;
+        const double g1 = grad.dot(t), g2 = t.dot(P.Rs * Hs * P.Rs.transpose() * t) - grad.dot(d);
+        double step = g2 > 0 ? -g1 / g2 : (g1 > 0 ? -0.5 : 0.5);
+        step = std::clamp(step, -0.5, 0.5);
+        const double slope = g1 * step;   // <= 0
+        if (-slope <= kTol * std::abs(g) + 1e-16 * P.L) break;
+        bool accepted = false;
+        for (double alpha = 1; alpha > 1e-6; alpha /= 2) {
+            const Vec3 dt = dir(psi + alpha * step);
+            const double gt = P.g(dt);
+            if (gt <= g + 1e-4 * alpha * slope) {
+                psi += alpha * step, d = dt, g = gt, accepted = true;
+                break;
+            }
+        }
+        if (!accepted) break;
+    }
+    return {g, d, Vec3::Zero(), Vec3::Zero()};
+}
+
+// Whether a candidate on the ridge (d normal to the axis) or at an end (d along it) is a local
+// minimum of g over the sphere: the one-sided slopes off it, l -+ w (side) and r - rho (end),
+// are not negative, w and rho being the axial and radial coordinates of the ellipsoid's deepest
+// point in the cylinder's frame.
+bool ridge_is_minimum(const CylinderPair& P, const Vec3& d, bool end) {
+    const Vec3 q = P.Rm.transpose() * (P.Rs * support_point(P.es, -(P.Rs.transpose() * d)) + P.D);
+    const double slack = 1e-12 * P.L;
+    return end ? std::hypot(q[1], q[2]) <= P.em.radius + slack : std::abs(q[0]) <= P.em.half_length + slack;
+}
+
+}  // namespace
+
+ContactPoint cylinder_plane(const Vec3& c, const Mat3& R, const Cylinder& cyl, const Vec3& p1, const Vec3& e1,
+                            const Vec3& e2) {
+    ContactPoint cp;
+    const Vec3 m = e1.cross(e2);
+    const double area = m.norm();
+    if (!(area > 0)) return cp;
+    const Vec3 n = m / area;
+    const double h = support(cyl, R.transpose() * n);   // h_C(-n) = h_C(n): symmetric body
+    const double w0 = -n.dot(c - p1);                    // the centre's depth below the plane
+    cp.normal = n;
+    cp.penetration = h + w0;
+    // The part below the plane: the section at axial s is the disc part y_u < t(s), t = (w0 -
+    // alpha s) / k, with alpha = n.a (a the axis), k = |n - alpha a| and u = (n - alpha a) / k
+    // pointing up the plane's normal. Its volume and moments are integrated over s, split where
+    // a section becomes wholly wet or dry (t = -+r), where the integrand has its kinks.
+    const Vec3 a = R.col(0);
+    const double alpha = n.dot(a), r = cyl.radius, l = cyl.half_length;
+    const Vec3 np = n - alpha * a;
+    const double k = np.norm();
+    const bool upright = !(k * r > 1e-14 * (r + l));
+    const Vec3 u = upright ? Vec3::Zero() : Vec3(np / k);
+    auto section = [&](double s, double& A, double& M) {
+        const double wet = w0 - alpha * s;
+        if (upright) {
+            A = wet > 0 ? 3.14159265358979323846 * r * r : 0;
+            M = 0;
+            return;
+        }
+        disc_segment(r, wet / k, A, M);
+    };
+    double cuts[4] = {-l, l, l, l};
+    int nc = 1;
+    if (std::abs(alpha) > 0)
+        for (double sgn : {-1.0, 1.0}) {
+            const double s = (w0 + sgn * k * r) / alpha;
+            if (s > -l && s < l) cuts[nc++] = s;
+        }
+    cuts[nc++] = l;
+    for (int i = 1; i < nc; ++i)   // at most four: insertion
+        for (int j = i; j > 0 && cuts[j] < cuts[j - 1]; --j) std::swap(cuts[j], cuts[j - 1]);
+    double V = 0, Ms = 0, Mu = 0;
+    for (int i = 0; i + 1 < nc; ++i) {
+        const double mid = 0.5 * (cuts[i] + cuts[i + 1]), half = 0.5 * (cuts[i + 1] - cuts[i]);
+        for (int j = 0; j < 8; ++j) {
+            const double s = mid + (j % 2 ? -1 : 1) * half * kGaussX[j / 2], w = half * kGaussW[j / 2];
+            double A, M;
+            section(s, A, M);
+            V += w * A, Ms += w * A * s, Mu += w * M;
+        }
+    }
+    Vec3 centroid;
+    if (V > 0) {
+        centroid = c + Ms / V * a + Mu / V * u;
+    } else {   // shallower than the quadrature resolves: the deepest point
+        Vec3 x;
+        evaluate(cyl, -(R.transpose() * n), &x, nullptr);
+        centroid = c + R * x;
+    }
+    cp.point_master = centroid - n.dot(centroid - p1) * n;
+    cp.point_slave = cp.point_master - cp.penetration * n;
+    const Vec3 q = cp.point_master - p1;
+    const double s = q.dot(e2.cross(n)) / area, t = q.dot(n.cross(e1)) / area;
+    cp.touching = cp.penetration > 0 && cp.penetration < 2 * h && s >= 0 && s <= 1 && t >= 0 && t <= 1;
+    return cp;
+}
+
+ContactPoint cylinder_ellipsoid(const Vec3& cc, const Mat3& Rc, const Cylinder& cyl, const Vec3& ce, const Mat3& Re,
+                                const Ellipsoid& es, const Vec3& guess) {
+    ContactPoint cp;
+    if (apart_by_reach(cc, Rc, cyl, ce, Re, es, cp)) return cp;
+    const CylinderPair P(Rc, Re, cyl, es, ce - cc);
+    const Vec3 axis = Rc.col(0);
+    CylinderPair::Min best{std::numeric_limits<double>::infinity(), axis, Vec3::Zero(), Vec3::Zero()};
+    enum { kEnd, kSide, kRim } where = kEnd;
+    auto consider = [&](const CylinderPair::Min& m, decltype(where) w) {
+        if (m.g < best.g) best = m, where = w;
+    };
+    for (double sgn : {1.0, -1.0}) consider({P.g(sgn * axis), sgn * axis, Vec3::Zero(), Vec3::Zero()}, kEnd);
+    consider(equator_minimum(P, guess), kSide);
+    const bool warm = guess.squaredNorm() > 0;
+    if (warm) {
+        const Vec3 gd = guess.normalized();
+        consider({P.g(gd), gd, Vec3::Zero(), Vec3::Zero()}, kRim);
+        const double along = std::abs(gd.dot(axis));
+        const bool on_ridge = along < 1e-9 || along > 1 - 1e-12;
+        if (best.g >= 0 && (!on_ridge || where == kRim || !ridge_is_minimum(P, best.d, where == kEnd)))
+            consider(P.minimise(on_ridge && where != kRim ? best.d : gd, kMaxNewton), kRim);
+    } else if (best.g >= 0) {
+        // cold: rim contacts from the line of centres and +- the ellipsoid's axes, the least polished
+        CylinderPair::Min rim{std::numeric_limits<double>::infinity(), axis, Vec3::Zero(), Vec3::Zero()};
+        const double dist = P.D.norm();
+        for (int i = 0; i < 7 && !(rim.g < 0); ++i) {
+            if (i == 0 && !(dist > 1e-12 * P.L)) continue;
+            const Vec3 d = i == 0 ? Vec3(P.D / dist) : Vec3((i % 2 ? 1.0 : -1.0) * Re.col((i - 1) / 2));
+            const CylinderPair::Min m = P.minimise(d, kScanSteps);
+            if (m.g < rim.g) rim = m;
+        }
+        if (rim.g >= 0) rim = P.minimise(rim.d, kMaxNewton);
+        consider(rim, kRim);
+    }
+    const Vec3 xs = support_point(es, -(Re.transpose() * best.d));
+    cp.touching = best.g > 0;
+    cp.penetration = best.g;
+    cp.normal = best.d;
+    cp.point_slave = ce + Re * xs;
+    cp.point_master = cp.point_slave + best.g * best.d;
+    return cp;
+}
+
+ContactPoint point_in_cylinder(const Vec3& c, const Mat3& R, const Cylinder& cyl, const Vec3& p, double radius) {
+    ContactPoint cp;
+    const Vec3 q = R.transpose() * (p - c);
+    const double rho = std::hypot(q[1], q[2]), l = cyl.half_length, r = cyl.radius;
+    const Vec3 radial = rho > 0 ? Vec3(0, q[1] / rho, q[2] / rho) : Vec3::UnitY();   // on the axis: any
+    Vec3 surface, normal;
+    double depth;
+    if (std::abs(q[0]) <= l && rho <= r) {   // inside: out through the nearer of the side and the faces
+        const double side = r - rho, end = l - std::abs(q[0]);
+        if (side < end) {
+            surface = Vec3(q[0], r * radial[1], r * radial[2]);
+            normal = radial;
+            depth = side;
+        } else {
+            const double sx = q[0] >= 0 ? 1.0 : -1.0;
+            surface = Vec3(sx * l, q[1], q[2]);
+            normal = Vec3(sx, 0, 0);
+            depth = end;
+        }
+    } else {   // outside: the nearest point of the solid cylinder
+        surface = Vec3(std::clamp(q[0], -l, l), std::min(rho, r) * radial[1], std::min(rho, r) * radial[2]);
+        const Vec3 gap = q - surface;
+        const double dist = gap.norm();
+        normal = gap / dist;
+        depth = -dist;
+    }
+    cp.penetration = depth + radius;
+    cp.touching = cp.penetration > 0;
+    cp.normal = R * normal;
+    cp.point_master = c + R * surface;
+    cp.point_slave = p - radius * cp.normal;
+    return cp;
 }
 
 }  // namespace occ::solver::contact

@@ -1,5 +1,6 @@
 #pragma once
-// Multibody contact geometry: super-ellipsoids against bounded planes and against each other.
+// Multibody contact geometry: super-ellipsoids and cylinders against bounded planes, against
+// each other (a cylinder against an ellipsoid; two cylinders are not built), and FE nodes.
 // Everything is expressed through the support function h(d) = max_{x in E} d.x of a convex
 // body (Schneider, "Convex Bodies: The Brunn-Minkowski Theory", ch. 1): the support function
 // of a super-ellipsoid has a closed form, and the penetration depth (minimum translational
@@ -17,6 +18,12 @@ struct Ellipsoid {
     int degree = 2;
 };
 
+// A right circular cylinder in its own frame (MADYMO SURFACE.CYLINDER RADIUS LENGTH): the
+// axis is local x, |x| <= half_length, y^2 + z^2 <= radius^2, flat ends.
+struct Cylinder {
+    double radius = 0, half_length = 0;
+};
+
 // Support function and support point, d in the ellipsoid's own frame, any length (h is
 // positively homogeneous of degree 1). With p = n / (n - 1) (the dual exponent, 1/p + 1/n = 1):
 //   h(d) = (sum_i |a_i d_i|^p)^(1/p),   x_i = a_i sign(d_i) (|a_i d_i| / h)^(1/(n-1)).
@@ -30,6 +37,16 @@ Vec3 support_point(const Ellipsoid& e, const Vec3& d);
 // body has zero curvature, so its normal-to-point map is infinitely steep); it is frozen
 // below |a_i d_i| = tau_n h, tau_n = (1e-14)^((n-1)/n) (geometry.cpp says why).
 double support_hessian(const Ellipsoid& e, const Vec3& d, Vec3& x, Mat3& H);
+
+// The cylinder's: the Minkowski sum of the axis segment and the end disc, so
+//   h(d) = l |d_x| + r |d_yz|,   x = (l sign(d_x), r d_yz / |d_yz|),
+//   H = r (P - q q^T) / |d_yz|,  P = diag(0, 1, 1), q = d_yz / |d_yz|.
+// h is not differentiable where d_x = 0 (the side: the support set is a segment) nor where
+// d_yz = 0 (the ends: a disc); there x takes the middle of the set (d_x = 0: x = 0; d_yz = 0:
+// the face's centre) and H is frozen at |d_yz| = 1e-6 |d|.
+double support(const Cylinder& c, const Vec3& d);
+Vec3 support_point(const Cylinder& c, const Vec3& d);
+double support_hessian(const Cylinder& c, const Vec3& d, Vec3& x, Mat3& H);
 
 // The result of a pair test. `penetration` > 0: overlapping by that depth along `normal`;
 // <= 0: apart (for the ellipsoid-ellipsoid case its magnitude is a lower bound of the gap, only
@@ -58,6 +75,18 @@ struct ContactPoint {
 ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, const Vec3& p1, const Vec3& e1,
                              const Vec3& e2);
 
+// Cylinder (slave; centre c, axes R) against a bounded plane (master), as ellipsoid_plane:
+// penetration = h_C(-n) - n.(c - p1), the depth of its deepest point (a rim point; the whole
+// side line when it lies flat, the whole face when it stands on an end). The force acts on the
+// normal line through the centroid of the part below the plane (so a cylinder lying flat is
+// pushed at its middle and one standing on an end at the face's centre, and the line moves
+// continuously as it tilts): point_master is that centroid projected onto the plane,
+// point_slave = point_master - penetration n. Touching when 0 < penetration < h_C(n) + h_C(-n)
+// and point_master lies inside the parallelogram. The centroid is integrated over the axis,
+// the sections being circular segments of closed-form area and moment (geometry.cpp).
+ContactPoint cylinder_plane(const Vec3& c, const Mat3& R, const Cylinder& cyl, const Vec3& p1, const Vec3& e1,
+                            const Vec3& e2);
+
 // Ellipsoid master (cm, Rm) against ellipsoid slave (cs, Rs). The Minkowski difference
 // K = M - S = {m - s} has the support function, over world directions d,
 //   g(d) = h_M(d) + h_S(-d) - d.(cs - cm),   h_M(d) = support(em, Rm^T d),
@@ -81,6 +110,28 @@ ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, c
 // point_master = cm + Rm support_point(em, Rm^T d*), point_slave = cs + Rs support_point(es, -Rs^T d*).
 ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid& em, const Vec3& cs, const Mat3& Rs,
                                  const Ellipsoid& es, const Vec3& guess = Vec3::Zero());
+
+// Cylinder master (cc, Rc) against an ellipsoid slave (ce, Re): the same depth
+// delta = min_{|d| = 1} g(d), g(d) = h_C(Rc^T d) + h_E(-Re^T d) - d.(ce - cc), but g has a ridge
+// where d is normal to the axis (side contact) and a cone point at d = +- the axis (end face
+// contact), and minimisers sit on them over whole ranges of poses. So the minimum is taken
+// over three candidates: g at the two axis directions; the least g on the great circle normal
+// to the axis, where h_C = r and g is smooth (Newton in the angle, from the warm start's
+// projection, else from the best of 16 samples); and damped Newton on the sphere from the warm
+// start (cold: from the line of centres and +- the ellipsoid's axes), which finds rim
+// contacts. A side or end candidate is a local minimum of g exactly when the ellipsoid's
+// deepest point lies over the side (its axial coordinate within +- l) or over the face (its
+// distance from the axis within r); with a warm start on the ridge the Newton search runs only
+// when the candidate is not one. point_slave = the ellipsoid's deepest point, point_master =
+// point_slave + delta d* (on the cylinder's surface). Apart: penetration < 0 as
+// ellipsoid_ellipsoid.
+ContactPoint cylinder_ellipsoid(const Vec3& cc, const Mat3& Rc, const Cylinder& cyl, const Vec3& ce, const Mat3& Re,
+                                const Ellipsoid& es, const Vec3& guess = Vec3::Zero());
+
+// A point p (an FE node) against a cylinder master (c, R), exactly: outside, its distance to
+// the nearest surface point (on the side, a face or a rim); inside, to the nearer of the side
+// and the faces. radius > 0 as point_in_ellipsoid (a ball around p).
+ContactPoint point_in_cylinder(const Vec3& c, const Mat3& R, const Cylinder& cyl, const Vec3& p, double radius = 0);
 
 // A point p (an FE node) against an ellipsoid master (c, R): its penetration depth is the
 // ellipsoid-ellipsoid depth with a slave of zero size (h_S = 0), min over unit d of
