@@ -22,7 +22,7 @@ const Mat3& body_rot(const mb::MbState& st, int b) { return b < 0 ? kIdentity : 
 
 Placed place(const mb::MbState& st, const Surface& s) {
     Placed p;
-    place_ellipsoid(s, body_pos(st, s.body), body_rot(st, s.body), p.c, p.R);
+    place_centred(s, body_pos(st, s.body), body_rot(st, s.body), p.c, p.R);
     return p;
 }
 
@@ -31,25 +31,36 @@ void place_plane(const mb::MbState& st, const Surface& s, Vec3& p1, Vec3& e1, Ve
 }
 
 Ellipsoid ellipsoid_of(const Surface& s) { return Ellipsoid{s.semi_axis, s.degree}; }
+Cylinder cylinder_of(const Surface& s) { return Cylinder{s.radius, s.half_length}; }
 
+// The pair seen from the other side: master and slave swapped.
+ContactPoint reversed(ContactPoint cp) {
+    std::swap(cp.point_master, cp.point_slave);
+    cp.normal = -cp.normal;
+    return cp;
+}
+
+// A body (ellipsoid or cylinder) as the slave of the plane master.
+ContactPoint against_plane(const mb::MbState& st, const Surface& plane, const Surface& body) {
+    Vec3 p1, e1, e2;
+    place_plane(st, plane, p1, e1, e2);
+    const Placed b = place(st, body);
+    return body.kind == SurfaceKind::Cylinder ? cylinder_plane(b.c, b.R, cylinder_of(body), p1, e1, e2)
+                                              : ellipsoid_plane(b.c, b.R, ellipsoid_of(body), p1, e1, e2);
+}
+
+// Every pair compile admits: a plane and a body, an ellipsoid and an ellipsoid or a cylinder
+// (either way round). The geometry functions take the plane, or the cylinder, as the master;
+// the other order is the same test reversed.
 ContactPoint geometry(const Model& model, const mb::MbState& st, const ContactPair& pair, const Vec3& guess) {
     const Surface& M = model.surfaces[static_cast<size_t>(pair.master)];
     const Surface& S = model.surfaces[static_cast<size_t>(pair.slave)];
-    Vec3 p1, e1, e2;
-    if (M.kind == SurfaceKind::Plane) {
-        place_plane(st, M, p1, e1, e2);
-        const Placed s = place(st, S);
-        return ellipsoid_plane(s.c, s.R, ellipsoid_of(S), p1, e1, e2);
-    }
-    if (S.kind == SurfaceKind::Plane) {   // the plane is the slave: the same test, seen from the other side
-        place_plane(st, S, p1, e1, e2);
-        const Placed m = place(st, M);
-        ContactPoint cp = ellipsoid_plane(m.c, m.R, ellipsoid_of(M), p1, e1, e2);
-        std::swap(cp.point_master, cp.point_slave);
-        cp.normal = -cp.normal;
-        return cp;
-    }
+    if (M.kind == SurfaceKind::Plane) return against_plane(st, M, S);
+    if (S.kind == SurfaceKind::Plane) return reversed(against_plane(st, S, M));
     const Placed m = place(st, M), s = place(st, S);
+    if (M.kind == SurfaceKind::Cylinder) return cylinder_ellipsoid(m.c, m.R, cylinder_of(M), s.c, s.R, ellipsoid_of(S), guess);
+    if (S.kind == SurfaceKind::Cylinder)
+        return reversed(cylinder_ellipsoid(s.c, s.R, cylinder_of(S), m.c, m.R, ellipsoid_of(M), -guess));
     return ellipsoid_ellipsoid(m.c, m.R, ellipsoid_of(M), s.c, s.R, ellipsoid_of(S), guess);
 }
 

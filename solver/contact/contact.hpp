@@ -1,5 +1,5 @@
 #pragma once
-// Multibody contact (CONTACT.MB_MB): penalty forces between ellipsoids and planes on bodies.
+// Multibody contact (CONTACT.MB_MB): penalty forces between ellipsoids, cylinders and planes on bodies.
 // Each pair of the model's contacts is evaluated at every stage of the multibody integrator
 // through the kernel's LoadHook (after the restraints and point loads, whose hook it calls),
 // so contact keeps the integrator's order. Per pair, at a stage:

@@ -24,9 +24,10 @@ enum NodeSlotState : std::int8_t { kFront = 0, kTouching = 1, kBehind = 2 };
 struct Placed {
     const Surface* s = nullptr;
     int body = -1;
-    Vec3 c = Vec3::Zero();            // ellipsoid centre
+    Vec3 c = Vec3::Zero();            // ellipsoid, cylinder: centre and axes
     Mat3 R = Mat3::Identity();
     Ellipsoid e;
+    Cylinder cyl;
     double reach = 0;                 // the bounding sphere's radius
     Vec3 p1 = Vec3::Zero(), e1 = Vec3::Zero(), e2 = Vec3::Zero(), n = Vec3::Zero();   // plane
     double area = 0;
@@ -57,10 +58,14 @@ Placed place_at(const Model& model, const BodyPath* path, const mb::MbState* st,
         p.com = p.pos + rot * model.bodies[b].com;
     }
     if (S.kind == SurfaceKind::Ellipsoid) {
-        place_ellipsoid(S, p.pos, rot, p.c, p.R);
+        place_centred(S, p.pos, rot, p.c, p.R);
         p.e = Ellipsoid{S.semi_axis, S.degree};
         // a super-ellipsoid lies in its box [-a, a] (an ellipsoid within its largest semi-axis)
         p.reach = S.degree == 2 ? S.semi_axis.maxCoeff() : S.semi_axis.norm();
+    } else if (S.kind == SurfaceKind::Cylinder) {
+        place_centred(S, p.pos, rot, p.c, p.R);
+        p.cyl = Cylinder{S.radius, S.half_length};
+        p.reach = std::hypot(S.radius, S.half_length);
     } else {
         place_plane(S, p.pos, rot, p.p1, p.e1, p.e2);
         const Vec3 m = p.e1.cross(p.e2);
@@ -99,7 +104,8 @@ NodeHit node_hit(const Placed& M, const Vec3& x, double r, const Vec3& guess) {
         h.point = M.c + M.reach * h.normal;
         return h;
     }
-    const ContactPoint cp = point_in_ellipsoid(M.c, M.R, M.e, x, guess, r);
+    const ContactPoint cp = M.s->kind == SurfaceKind::Cylinder ? point_in_cylinder(M.c, M.R, M.cyl, x, r)
+                                                               : point_in_ellipsoid(M.c, M.R, M.e, x, guess, r);
     h.depth = cp.penetration;
     h.normal = cp.normal;
     h.point = cp.point_master;

@@ -1,5 +1,5 @@
 #pragma once
-// CONTACT.MB_FE: the nodes of an FE surface (the slave) against multibody ellipsoids and planes
+// CONTACT.MB_FE: the nodes of an FE surface (the slave) against multibody ellipsoids, cylinders and planes
 // (the master), a penalty force per node evaluated at every FE cycle (solver/coupling.cpp):
 //   depth     delta = the node's depth in the ellipsoid (point_in_ellipsoid: the ball of the
 //             shell's half thickness around it) or below the plane, minus the INITIAL_TYPE

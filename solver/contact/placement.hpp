@@ -7,8 +7,8 @@
 
 namespace occ::solver::contact {
 
-// Ellipsoid: its centre c and axes R (world from local).
-inline void place_ellipsoid(const Surface& s, const Vec3& body_pos, const Mat3& body_rot, Vec3& c, Mat3& R) {
+// Ellipsoid or cylinder: its centre c and axes R (world from local).
+inline void place_centred(const Surface& s, const Vec3& body_pos, const Mat3& body_rot, Vec3& c, Mat3& R) {
     if (s.body < 0) {
         c = s.frame.origin;
         R = s.frame.rot;

@@ -30,7 +30,7 @@ const std::vector<std::string> kCompiled = {
     "OUTPUT_JOINT_CONSTRAINT", "INJURY.TTI", "INJURY.HIC", "INJURY.PEAK", "INJURY.VC", "CHARACTERISTIC.LOAD",
     "RESTRAINT.JOINT", "RESTRAINT.KELVIN", "RESTRAINT.SIX_DOF", "COMP_SIX_DOF", "OUTPUT_RESTRAINT",
     "RESTRAINT.JOINT_STOP", "RESTRAINT.CARDAN", "RESTRAINT.POINT", "LOAD.POINT", "OUTPUT_BODY_REL",
-    "CHARACTERISTIC.CONTACT", "SURFACE.ELLIPSOID", "SURFACE.PLANE", "GROUP_MB", "CONTACT.MB_MB", "CONTACT_FORCE.CHAR",
+    "CHARACTERISTIC.CONTACT", "SURFACE.ELLIPSOID", "SURFACE.PLANE", "SURFACE.CYLINDER", "GROUP_MB", "CONTACT.MB_MB", "CONTACT_FORCE.CHAR",
     "OUTPUT_CONTACT", "CONTACT.MB_FE", "CONTACT.FE_FE"};
 
 Mat3 axis_rotation(const std::string& axis, double angle) {
@@ -663,12 +663,20 @@ private:
             const auto p = ix_.vec3(r, a);
             return Vec3(p[0], p[1], p[2]);
         };
-        if (r.keyword == "SURFACE.ELLIPSOID") {
-            S.kind = SurfaceKind::Ellipsoid;
+        auto centre = [&] {
             const Record* c = ix_.child(r, "CRDSYS_OBJECT_1.MB");
             if (!c) ix_.fail(r, "", "needs a CRDSYS_OBJECT_1.MB child giving its body and centre (BODY=... POS=...)");
             S.body = body_ref(*c, "BODY");
             S.frame = frame_of(*c);
+        };
+        if (r.keyword == "SURFACE.CYLINDER") {
+            S.kind = SurfaceKind::Cylinder;
+            centre();
+            S.radius = ix_.real(r, "RADIUS");
+            S.half_length = 0.5 * ix_.real(r, "LENGTH");
+        } else if (r.keyword == "SURFACE.ELLIPSOID") {
+            S.kind = SurfaceKind::Ellipsoid;
+            centre();
             S.semi_axis = v3("SEMI_AXIS");
             if (!(S.semi_axis.minCoeff() > 0))
                 ix_.fail(r, "SEMI_AXIS", "every semi-axis must be positive (a b c in m)");
@@ -737,6 +745,10 @@ private:
                     ix_.fail(r, "SLAVE_SURFACE", "\"" + M.name + "\" and \"" + S.name +
                                                      "\" are both planes: no penetration is defined between two planes "
                                                      "(give one side an ellipsoid)");
+                if (M.kind == SurfaceKind::Cylinder && S.kind == SurfaceKind::Cylinder)
+                    ix_.fail(r, "SLAVE_SURFACE", "\"" + M.name + "\" and \"" + S.name +
+                                                     "\" are both cylinders: contact between two cylinders is not built "
+                                                     "(give one of them as a SURFACE.ELLIPSOID, DEGREE 4 or more for a squarer end)");
                 if (mi == si || M.body == S.body) {
                     const std::string why = mi == si ? "\"" + M.name + "\" is on both sides"
                                             : M.body < 0 ? "\"" + M.name + "\" and \"" + S.name + "\" are both fixed in the reference space"
@@ -771,13 +783,16 @@ private:
                 // closed-form area (contact.cpp); a boxy body's, or two bodies' overlap, is not built
                 const Surface& E = M.kind == SurfaceKind::Plane ? S : M;
                 const bool plane_pair = M.kind == SurfaceKind::Plane || S.kind == SurfaceKind::Plane;
-                if (ch.stress && !(plane_pair && E.degree == 2))
+                if (ch.stress && !(plane_pair && E.kind == SurfaceKind::Ellipsoid && E.degree == 2)) {
+                    const std::string why = !plane_pair ? std::string("two bodies' overlap")
+                                            : E.kind == SurfaceKind::Cylinder ? "\"" + E.name + "\" is a cylinder"
+                                                                              : "\"" + E.name + "\" has DEGREE " + std::to_string(E.degree);
                     ix_.fail(r, cf ? "" : "MASTER_SURFACE",
                              "CHARACTERISTIC.CONTACT \"" + ch.name + "\" (" + m_.where(ch.loc) + ") is a STRESS: the pair \"" +
-                                 M.name + "\" - \"" + S.name + "\" has no contact area built (" +
-                                 (plane_pair ? "\"" + E.name + "\" has DEGREE " + std::to_string(E.degree) + "; an ellipsoid of DEGREE 2 "
-                                             : std::string("two ellipsoids; an ellipsoid of DEGREE 2 against a plane ")) +
-                                 "has one); give the force against penetration (CONTACT_MODEL=\"FORCE\")");
+                                 M.name + "\" - \"" + S.name + "\" has no contact area built (" + why +
+                                 "; an ellipsoid of DEGREE 2 against a plane has one); give the force against penetration "
+                                 "(CONTACT_MODEL=\"FORCE\")");
+                }
                 C.pairs.push_back(p);
             }
         if (C.pairs.empty()) ix_.fail(r, "", "has no pair of surfaces that can touch");

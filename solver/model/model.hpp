@@ -233,14 +233,15 @@ struct FeOutput {                 // OUTPUT_FE: part energies, element stress on
 
 // Multibody contact surfaces (SURFACE.*), on a body or fixed in the reference space (body -1),
 // given in the owner's frame.
-enum class SurfaceKind { Ellipsoid, Plane };
+enum class SurfaceKind { Ellipsoid, Plane, Cylinder };
 struct Surface {
     std::string name;
     SurfaceKind kind = SurfaceKind::Ellipsoid;
     int body = -1;
-    Frame frame;                  // ellipsoid: centre and axes (CRDSYS_OBJECT_1.MB)
+    Frame frame;                  // ellipsoid, cylinder: centre and axes (CRDSYS_OBJECT_1.MB)
     Vec3 semi_axis = Vec3::Zero();
     int degree = 2;
+    double radius = 0, half_length = 0;   // cylinder: along its local x
     Vec3 p1 = Vec3::Zero(), e1 = Vec3::Zero(), e2 = Vec3::Zero();   // plane: POINT_1, P2 - P1, P3 - P1
     int characteristic = -1;      // CHAR, -1 none
     parser::SourceLoc loc;

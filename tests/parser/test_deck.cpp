@@ -231,39 +231,28 @@ TEST(Schema, CommittedDeckReferenceIsTheGeneratedOne) {
 }
 
 TEST(Schema, NotImplementedKeywordIsRefusedWithItsLine) {
-    // Any keyword still planned that may stand in a SYSTEM.MODEL and whose required attributes
-    // take plain values (the set shrinks as capabilities arrive, so the test picks one from the
-    // schema and fills its required attributes in).
-    using occ::parser::AttrType;
-    const occ::parser::KeywordSpec* planned = nullptr;
-    std::string attrs;
-    for (const auto& k : Schema::builtin().keywords()) {
-        if (k.implemented || !k.allowed_in("SYSTEM.MODEL") || !k.attribute("NAME")) continue;
-        bool plain = true;
-        std::string a;
-        for (const auto& at : k.attributes) {
-            if (!at.required || at.name == "NAME") continue;
-            switch (at.type) {
-                case AttrType::Int:
-                case AttrType::Real:
-                case AttrType::Vec: a += " " + at.name + "=\"1\""; break;
-                case AttrType::Vec3: a += " " + at.name + "=\"1 2 3\""; break;
-                case AttrType::Vec6: a += " " + at.name + "=\"1 1 1 0 0 0\""; break;
-                case AttrType::Enum: a += " " + at.name + "=\"" + at.choices.front() + "\""; break;
-                case AttrType::Text: a += " " + at.name + "=\"x\""; break;
-                default: plain = false; break;
-            }
-        }
-        if (plain) {
-            planned = &k;
-            attrs = a;
-            break;
-        }
-    }
-    if (!planned) GTEST_SKIP() << "every keyword allowed in SYSTEM.MODEL is implemented";
+    // Every keyword of the built-in schema is implemented now, so the refusal is checked with the
+    // built-in schema plus one keyword of its own marked planned: a deck that uses a planned
+    // keyword is refused at its line, never run without it.
+    std::ifstream in(fs::path(OCC_SOURCE_DIR) / "parser" / "keywords.schema");
+    std::stringstream text;
+    text << in.rdbuf() << R"(
+KEYWORD TEST.PLANNED
+  IN SYSTEM.MODEL
+  NAMED
+  STATUS planned a later capability
+  DOC A keyword of this test only.
+  ATTR NAME | name | required | - | Name.
+)";
+    const Schema schema = Schema::parse(text.str());
     std::string chain = kChain;
-    chain.insert(chain.find("  </SYSTEM.MODEL>"), "    <" + planned->name + " NAME=\"k\"" + attrs + "/>\n");
-    std::string e = error_of(deck_text(chain));
-    EXPECT_EQ(e, "t.xml:14: " + planned->name + " \"k\": " + planned->name + " is not implemented yet (it comes with " +
-                     planned->planned + "); remove it or wrap it in <DISABLE> to run the rest of the deck");
+    chain.insert(chain.find("  </SYSTEM.MODEL>"), "    <TEST.PLANNED NAME=\"k\"/>\n");
+    std::string e = "no error";
+    try {
+        Deck d = read_deck_text(deck_text(chain), "t.xml");
+        DeckIndex ix(d, schema);
+        occ::solver::compile(ix);
+    } catch (const occ::UserError& err) { e = err.what(); }
+    EXPECT_EQ(e, "t.xml:14: TEST.PLANNED \"k\": TEST.PLANNED is not implemented yet (it comes with a later capability); "
+                 "remove it or wrap it in <DISABLE> to run the rest of the deck");
 }

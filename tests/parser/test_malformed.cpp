@@ -119,7 +119,6 @@ const std::vector<Case> kCases = {
     {"bad_enum_value.xml", nullptr, 3, {"CONTROL_ANALYSIS.TIME: INT_MTH=\"RUNGE_KUTA\"", "expected one of EULER RUNGE_KUTTA", "(did you mean \"RUNGE_KUTTA\"?)"}},
     {"bad_enum_with_suggestion.xml", nullptr, 9, {"INITIAL.JOINT_STATUS STATUS=\"LOCKED\"", "expected one of FREE LOCK", "(did you mean \"LOCK\"?)"}},
     {"text_in_element.xml", nullptr, 5, {"BODY.RIGID \"Arm_bod\": ", "unexpected text content"}},
-    {"not_implemented_keyword.xml", nullptr, 6, {"SURFACE.CYLINDER \"Seat_cyl\": ", "SURFACE.CYLINDER is not implemented yet", "contact", "<DISABLE>"}},
     {"compensate_fe_heavier_than_target.xml", nullptr, 5, {"BODY.RIGID \"Arm_bod\" COMPENSATE=\"ON\"", "cannot be compensated", "7.8 kg", "MASS is 1 kg"}},
     {"encrypted_block.xml", nullptr, 6, {"FE_MODEL.ENCRYPTED", "encrypted deck content cannot be read"}},
     // Finite elements: the message points at the table row, the material or the support.
@@ -142,6 +141,9 @@ const std::vector<Case> kCases = {
     {"contact_fe_master_is_group.xml", nullptr, 41, {"MASTER_SURFACE", "the FE group is the slave", "CONTACT.FE_FE"}},
     {"contact_fe_combined.xml", nullptr, 42, {"CONTACT_TYPE=\"COMBINED\"", "CONTACT.MB_MB only"}},
     {"contact_fe_bare_node_penalty.xml", nullptr, 41, {"node 1 of GROUP_FE", "no stiffness of its own", "FORCE characteristic"}},
+    {"contact_two_cylinders.xml", nullptr, 22, {"CONTACT.MB_MB \"Probe_to_pole\"", "SLAVE_SURFACE", "both cylinders", "SURFACE.ELLIPSOID"}},
+    {"contact_stress_on_a_cylinder.xml", nullptr, 41, {"CONTACT.MB_MB \"Drop\"", "is a STRESS", "is a cylinder", "CONTACT_MODEL=\"FORCE\""}},
+    {"cylinder_without_frame.xml", nullptr, 7, {"SURFACE.CYLINDER \"Face\"", "CRDSYS_OBJECT_1.MB", "BODY="}},
     {"contact_stress_between_bodies.xml", nullptr, 41, {"CONTACT.MB_MB \"Drop\"", "is a STRESS", "has DEGREE 4", "CONTACT_MODEL=\"FORCE\""}},
     {"contact_fe_fe_master_no_segments.xml", nullptr, 42, {"CONTACT.FE_FE \"Fold\"", "has no segments", "a master needs a surface"}},
     {"contact_fe_fe_slave_is_surface.xml", nullptr, 41, {"CONTACT.FE_FE \"Fold\"", "SLAVE_SURFACE", "is a surface"}},

@@ -41,6 +41,7 @@ struct Crush {
     double t_end = 0.08;
     std::string contact_attrs;      // extra CONTACT.MB_FE attributes
     std::string chr = "Plate_chr";  // CONTACT_FORCE.CHAR CHAR ("" none: the material's penalty)
+    bool cylinder_face = false;     // the plate's surface: the end face of a SURFACE.CYLINDER (radius 0.1 m)
 };
 
 // The figure B.3 foam (nominal stress against log strain), as in the FE tests.
@@ -64,7 +65,9 @@ std::string crush_deck(const Crush& c) {
       << "\" ORIENT=\"Down\"/><CRDSYS_OBJECT_2.MB BODY=\"Plate\" ORIENT=\"Down\"/></JOINT.TRAN>\n"
       << "    <INITIAL.JOINT_VEL JOINT=\"Plate_jnt\" V1=\"" << c.v0 << "\"/>\n"
       // normal (P2 - P1) x (P3 - P1) = -z: towards the block
-      << "    <SURFACE.PLANE NAME=\"Plate_srf\" BODY=\"Plate\" POINT_1=\"-0.1 -0.1 0\" POINT_2=\"-0.1 0.1 0\" POINT_3=\"0.1 -0.1 0\"/>\n"
+      << (c.cylinder_face   // its axis turned down (local x to -z), above the body's origin, its lower face there
+              ? "    <SURFACE.CYLINDER NAME=\"Plate_srf\" RADIUS=\"0.1\" LENGTH=\"0.04\"><CRDSYS_OBJECT_1.MB BODY=\"Plate\" POS=\"0 0 0.02\" ORIENT=\"Down\"/></SURFACE.CYLINDER>\n"
+              : "    <SURFACE.PLANE NAME=\"Plate_srf\" BODY=\"Plate\" POINT_1=\"-0.1 -0.1 0\" POINT_2=\"-0.1 0.1 0\" POINT_3=\"0.1 -0.1 0\"/>\n")
       << "    <FE_MODEL NAME=\"Foam_fem\">\n"
       << occ_test::box_tables(mesh)
       << "      <MATERIAL.FOAM NAME=\"Foam_mat\" DENSITY=\"" << c.density << "\" LOAD_FUNC=\"foam_curve\"/>\n"
@@ -189,8 +192,7 @@ Measured run_crush(const Crush& c) {
 //   by about the square root of that relative to the crush's duration;
 // - elastic and frictionless, the plate leaves with its impact speed (energy within 1 %, the
 //   issue's bound, here set by the same 0.45 % of the block's own kinetic energy).
-TEST(ContactMbFe, FoamBlockStruckByARigidPlateFollowsTheOneDimensionalSolution) {
-    const Crush c;
+void expect_one_dimensional(const Crush& c) {
     const Model model = model_of(crush_deck(c), "crush");
     const FunctionXY& curve = model.functions.at(0);
     ASSERT_NE(curve.name.find("foam_curve"), std::string::npos);
@@ -218,6 +220,18 @@ TEST(ContactMbFe, FoamBlockStruckByARigidPlateFollowsTheOneDimensionalSolution) 
     occ_test::record(t, "time of deepest crush vs 1-D (of the contact time)", et, 0.02, "relative");
     occ_test::record(t, "rebound speed vs 1-D solution", ev, 0.01, "relative");
     occ_test::record(t, "frictionless elastic contact: plate energy after vs before", eE, 0.01, "relative");
+}
+
+TEST(ContactMbFe, FoamBlockStruckByARigidPlateFollowsTheOneDimensionalSolution) { expect_one_dimensional(Crush{}); }
+
+// The same impact with the plate's surface the end face of a cylinder (the LGI probe's face,
+// radius 0.1 m over the 0.05 m block): every top node is under the face, so it is the same
+// problem, the same reference and the same tolerances; the nodes are pushed out through the
+// face by point_in_cylinder.
+TEST(ContactMbFe, FoamBlockStruckByACylinderFaceFollowsTheOneDimensionalSolution) {
+    Crush c;
+    c.cylinder_face = true;
+    expect_one_dimensional(c);
 }
 
 // A 10 m/s impact (a 0.5 kg plate: the block crushes to about 2/3 within 6 ms): the penalty

@@ -39,20 +39,25 @@ std::string head(double t_end, double dt, const char* method = "RUNGE_KUTTA") {
     return b;
 }
 
+const char* kBallShell =
+    R"(<SURFACE.ELLIPSOID NAME="Shell" SEMI_AXIS="0.05 0.05 0.05"><CRDSYS_OBJECT_1.MB BODY="Ball"/></SURFACE.ELLIPSOID>)";
+
 // A 1 kg ball of radius 0.05 m on a free joint, its centre `z0` above a plane z = 0 (a 2 m
 // square in the reference space), gravity (gx, 0, gz); `chr` the contact characteristic, `fric`
-// extra CONTACT.MB_MB attributes, `inertia` the ball's Ixx = Iyy = Izz.
+// extra CONTACT.MB_MB attributes, `inertia` the ball's Ixx = Iyy = Izz. `shell` replaces the
+// ball's surface (named "Shell", on body "Ball"), turned by `r2` about y.
 std::string ball_deck(double t_end, double dt, double z0, const std::string& chr, double gx, double gz,
-                      const std::string& fric = "", double inertia = 0.001) {
-    char b[2048];
+                      const std::string& fric = "", double inertia = 0.001, const std::string& shell = kBallShell,
+                      double r2 = 0) {
+    char b[4096];
     std::snprintf(b, sizeof b, R"(  <SYSTEM.REF_SPACE NAME="Ground">
     <SURFACE.PLANE NAME="Floor" POINT_1="-1 -1 0" POINT_2="1 -1 0" POINT_3="-1 1 0"/>
   </SYSTEM.REF_SPACE>
   <SYSTEM.MODEL NAME="S">
     <BODY.RIGID NAME="Ball" MASS="1" INERTIA="%.17g %.17g %.17g 0 0 0"/>
     <JOINT.FREE NAME="Free"><CRDSYS_OBJECT_2.MB BODY="Ball"/></JOINT.FREE>
-    <INITIAL.JOINT_POS JOINT="Free" D3="%.17g"/>
-    <SURFACE.ELLIPSOID NAME="Shell" SEMI_AXIS="0.05 0.05 0.05"><CRDSYS_OBJECT_1.MB BODY="Ball"/></SURFACE.ELLIPSOID>
+    <INITIAL.JOINT_POS JOINT="Free" D3="%.17g" R2="%.17g"/>
+    %s
   </SYSTEM.MODEL>
   <LOAD.SYSTEM_ACC AX_FUNC="gx" AZ_FUNC="gz" SYSTEM_LIST="S"/>
   <CONTACT.MB_MB NAME="Drop" MASTER_SURFACE="/Ground/Floor" SLAVE_SURFACE="/S/Shell" %s>
@@ -60,7 +65,7 @@ std::string ball_deck(double t_end, double dt, double z0, const std::string& chr
   </CONTACT.MB_MB>
   <OUTPUT_CONTACT NAME="drop_force" CONTACT="Drop"/>
 )",
-                  inertia, inertia, inertia, z0, fric.c_str());
+                  inertia, inertia, inertia, z0, r2, shell.c_str(), fric.c_str());
     return head(t_end, dt) + occ::solver::testing::constant("gx", gx) + occ::solver::testing::constant("gz", gz) + chr + b;
 }
 
@@ -377,4 +382,201 @@ TEST(ContactMb, BallDroppedWithAStressCharacteristicPressesAsItsSectionSays) {
     const std::string t = occ_test::current_test();
     occ_test::record(t, "deepest penetration vs energy closed form", e_d, 1e-4, "relative");
     occ_test::record(t, "rebound height vs drop height", e_h, 1e-4, "relative");
+}
+
+// ---- SURFACE.CYLINDER ---------------------------------------------------------------------------
+
+namespace {
+
+// The body of ball_deck given a cylinder of radius 0.05 m and length 0.2 m along its x axis.
+const char* kCylinderShell =
+    R"(<SURFACE.CYLINDER NAME="Shell" RADIUS="0.05" LENGTH="0.2"><CRDSYS_OBJECT_1.MB BODY="Ball"/></SURFACE.CYLINDER>)";
+
+}  // namespace
+
+// A cylinder lying flat (axis horizontal) or standing on an end, dropped from h0 = 0.1 m above
+// touching, falls exactly as the ball of BallDropped...: its penetration is the depth of its
+// lowest line or face, the force the characteristic's, and it acts on the vertical through the
+// centre (the wet part's centroid lies below the centre by symmetry), so the body never turns.
+// The closed forms and the tolerances (1e-4) are the ball's, with the same arguments. The
+// angular velocity stays at round-off: 1e-9 rad/s bounds the sum of the stage-by-stage
+// round-off torques, 1e-16 N m per step over 7500 steps, on the inertia 1e-3 kg m^2.
+TEST(ContactMb, CylinderDroppedFlatOrOnItsEndFallsAsTheBallDoes) {
+    const double h0 = 0.1, k = 1e5, m = 1, dt = 2e-5;
+    double worst = 0;
+    for (const bool upright : {false, true}) {
+        const double rest = upright ? 0.1 : 0.05;   // the centre's height when it touches
+        for (double ku : {0.0, 4e5}) {
+            ContactStepper s(model_of(ball_deck(0.5, dt, rest + h0, characteristic(k, ku), 0, -kG, "", 0.001,
+                                                kCylinderShell, upright ? kPi / 2 : 0),
+                                      "cylinder_drop"));
+            const double d = (m * kG + std::sqrt(m * kG * m * kG + 2 * k * m * kG * h0)) / k;
+            double expect = h0;
+            if (ku > 0) {
+                const double ds = d - k * d / ku;
+                expect = ((k * d) * (k * d) / (2 * ku) - m * kG * (d - ds)) / (m * kG) - ds;
+            }
+            const Drop drop = drop_and_rebound(s, rest, h0, dt);
+            ASSERT_TRUE(drop.bounced);
+            const std::string what = std::string(upright ? "on its end" : "lying flat") + ", k_u " + std::to_string(ku);
+            EXPECT_NEAR(drop.deepest, d, 1e-4 * d) << what;
+            const double rel = std::abs(drop.peak - expect) / expect;
+            EXPECT_LT(rel, 1e-4) << what << ": rebound " << drop.peak << " m, closed form " << expect << " m";
+            EXPECT_LT(s.st.body_omega[0].norm(), 1e-9) << what << ": the contact turned the body";
+            worst = std::max(worst, rel);
+        }
+    }
+    occ_test::record(occ_test::current_test(), "rebound height vs closed form (flat, on an end; elastic, HYS_MODEL 2)", worst,
+                     1e-4, "relative");
+}
+
+// Tilted by 30 degrees, the cylinder lands on its rim and is sent spinning. Elastic and
+// frictionless, its kinetic and potential energy after it has left the floor is what it was
+// dropped with, within the issue's 1 % for frictionless elastic contact. That bound is not
+// free: the force (the characteristic of the deepest rim point's depth) acts through the wet
+// part's centroid, which keeps the push continuous as a cylinder tilts away from lying flat
+// but is not the deepest point, so the contact is not exactly conservative when the body
+// turns during it (docs/theory-contact.md section 1). Measured in the test and recorded.
+TEST(ContactMb, TiltedCylinderLandingOnItsRimKeepsItsEnergy) {
+    const double h0 = 0.1, k = 1e5, m = 1, I = 0.001, dt = 1e-5, tilt = kPi / 6;
+    const double rest = 0.1 * std::sin(tilt) + 0.05 * std::cos(tilt);
+    ContactStepper s(model_of(ball_deck(0.5, dt, rest + h0, characteristic(k, 0), 0, -kG, "", I, kCylinderShell, tilt),
+                              "cylinder_rim"));
+    const double E0 = m * kG * (rest + h0);
+    bool touched = false, left = false;
+    for (int i = 0; i < 50000 && !left; ++i) {
+        s.step(dt);
+        const bool now = s.cs.out[0].point.touching;
+        touched = touched || now;
+        left = touched && !now;
+    }
+    ASSERT_TRUE(left) << "the cylinder did not leave the floor";
+    const double T = 0.5 * m * s.st.body_vel[0].squaredNorm() + 0.5 * I * s.st.body_omega[0].squaredNorm();
+    const double E = T + m * kG * s.st.body_pos[0].z();
+    const double rel = std::abs(E - E0) / E0;
+    EXPECT_GT(s.st.body_omega[0].norm(), 1.0) << "a rim strike must set it turning";
+    EXPECT_LT(rel, 0.01) << "energy after " << E << " J, dropped with " << E0 << " J";
+    occ_test::record(occ_test::current_test(), "energy after the rim strike vs before", rel, 0.01, "relative");
+}
+
+namespace {
+
+// A 1 kg ball of radius 0.04 m, weightless, shot at `v` from `x0` at a cylinder of radius 0.05 m
+// and length 0.2 m fixed in the reference space along x; the cylinder is the master or the slave.
+std::string ball_at_cylinder(const Vec3& x0, const Vec3& v, bool cylinder_master) {
+    char b[2048];
+    std::snprintf(b, sizeof b, R"(  <SYSTEM.REF_SPACE NAME="Ground">
+    <SURFACE.CYLINDER NAME="Pole" RADIUS="0.05" LENGTH="0.2"><CRDSYS_OBJECT_1.MB/></SURFACE.CYLINDER>
+  </SYSTEM.REF_SPACE>
+  <SYSTEM.MODEL NAME="S">
+    <BODY.RIGID NAME="Ball" MASS="1" INERTIA="0.001 0.001 0.001 0 0 0"/>
+    <JOINT.FREE NAME="Free"><CRDSYS_OBJECT_2.MB BODY="Ball"/></JOINT.FREE>
+    <INITIAL.JOINT_POS JOINT="Free" D1="%.17g" D2="%.17g" D3="%.17g"/>
+    <INITIAL.JOINT_VEL JOINT="Free" V1="%.17g" V2="%.17g" V3="%.17g"/>
+    <SURFACE.ELLIPSOID NAME="Shell" SEMI_AXIS="0.04 0.04 0.04"><CRDSYS_OBJECT_1.MB BODY="Ball"/></SURFACE.ELLIPSOID>
+  </SYSTEM.MODEL>
+  <CONTACT.MB_MB NAME="Hit" MASTER_SURFACE="%s" SLAVE_SURFACE="%s"><CONTACT_FORCE.CHAR CHAR="ball_chr"/></CONTACT.MB_MB>
+)",
+                  x0.x(), x0.y(), x0.z(), v.x(), v.y(), v.z(), cylinder_master ? "/Ground/Pole" : "/S/Shell",
+                  cylinder_master ? "/S/Shell" : "/Ground/Pole");
+    return head(0.2, 1e-5) + characteristic(1e6, 0) + b;
+}
+
+}  // namespace
+
+// A frictionless elastic ball bounces off a fixed cylinder as off its surface normal at the
+// point it strikes: on the side, with an axial component of velocity (kept) and the radial one
+// reversed; on an end face, the axial one reversed; and head-on against the rim along the
+// normal from the rim point (45 degrees between the side and the face), the whole velocity
+// reversed (the force stays on that line by symmetry). The ball is the slave, then the master
+// (the reversed pair). Tolerance 1e-4 of the speed: the energy error of a step straddling
+// touching or separation, k (v dt)^2 / 2 = 2e-6 J per crossing against 2 J, and the normal's
+// turning on the side strike while the ball slides 2 mm along it (none: the side's normal does
+// not change along the axis); measured about 1e-7.
+TEST(ContactMb, BallBouncesOffACylinderAsOffItsSurfaceNormal) {
+    const double s2 = std::sqrt(0.5);
+    struct Case {
+        const char* where;
+        Vec3 x0, v, out;
+    };
+    const Case cases[] = {
+        {"side", {0.02, 0, 0.1}, {0.5, 0, -2}, {0.5, 0, 2}},
+        {"end face", {0.15, 0.01, -0.01}, {-2, 0, 0}, {2, 0, 0}},
+        {"rim", Vec3(0.1, 0, 0.05) + 0.06 * Vec3(s2, 0, s2), -2 * Vec3(s2, 0, s2), 2 * Vec3(s2, 0, s2)},
+    };
+    double worst = 0;
+    for (const Case& c : cases)
+        for (const bool master : {true, false}) {
+            ContactStepper s(model_of(ball_at_cylinder(c.x0, c.v, master), "ball_cylinder"));
+            bool touched = false;
+            for (int i = 0; i < 20000; ++i) {
+                s.step(1e-5);
+                touched = touched || s.cs.out[0].point.touching;
+            }
+            ASSERT_TRUE(touched) << c.where << ": the ball missed";
+            ASSERT_FALSE(s.cs.out[0].point.touching) << c.where << ": still touching";
+            const double err = (s.st.body_vel[0] - c.out).norm() / c.out.norm();
+            EXPECT_LT(err, 1e-4) << c.where << (master ? " (cylinder master)" : " (cylinder slave)") << ": velocity "
+                                 << s.st.body_vel[0].transpose() << ", expected " << c.out.transpose();
+            worst = std::max(worst, err);
+        }
+    occ_test::record(occ_test::current_test(), "rebound velocity vs reflection about the surface normal", worst, 1e-4,
+                     "relative");
+}
+
+// A free cylinder striking a free ellipsoid off-centre, spinning: as for two ellipsoids, the
+// pair's forces are equal, opposite and on one line (through the midpoint of the two surface
+// points), so momentum and angular momentum are exchanged exactly (1e-12, 1e-10: round-off over
+// 20 000 steps), and elastic, frictionless and on the normal line through the ellipsoid's
+// deepest point the contact gives back what it took (kinetic energy 5e-5, the two ellipsoids'
+// bound: the kinks at touching and separation).
+TEST(ContactMb, CylinderAndEllipsoidCollidingKeepMomentumAngularMomentumAndEnergy) {
+    const double dt = 1e-5;
+    std::string d = head(0.2, dt);
+    d += occ::solver::testing::linear("ell_load", 1e5);
+    d += "  <CHARACTERISTIC.CONTACT NAME=\"ell_chr\" LOAD_FUNC=\"ell_load\"/>\n  <SYSTEM.MODEL NAME=\"S\">\n";
+    for (const char* b : {"A", "B"}) {
+        const bool a = b[0] == 'A';
+        d += std::string("    <BODY.RIGID NAME=\"") + b + "\" MASS=\"1\" INERTIA=\"0.002 0.002 0.002 0 0 0\"/>\n" +
+             "    <JOINT.FREE NAME=\"J" + b + "\"><CRDSYS_OBJECT_2.MB BODY=\"" + b + "\"/></JOINT.FREE>\n" +
+             "    <INITIAL.JOINT_POS JOINT=\"J" + b + "\" D1=\"" + (a ? "-0.2" : "0.2") + "\" D2=\"" + (a ? "0.03" : "0") +
+             "\" R2=\"" + (a ? "0.5" : "0") + "\" R3=\"" + (a ? "0.3" : "-0.2") + "\"/>\n" +
+             (a ? "    <INITIAL.JOINT_VEL JOINT=\"JA\" V1=\"2\" V6=\"1\"/>\n" : "") +
+             (a ? "    <SURFACE.CYLINDER NAME=\"EA\" RADIUS=\"0.05\" LENGTH=\"0.16\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"A\"/></SURFACE.CYLINDER>\n"
+                : "    <SURFACE.ELLIPSOID NAME=\"EB\" SEMI_AXIS=\"0.1 0.06 0.05\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"B\"/></SURFACE.ELLIPSOID>\n");
+    }
+    d += "  </SYSTEM.MODEL>\n  <CONTACT.MB_MB NAME=\"Hit\" MASTER_SURFACE=\"/S/EA\" SLAVE_SURFACE=\"/S/EB\"/>\n";
+    ContactStepper s(model_of(d, "cylinder_ellipsoid"));
+    auto momentum = [&](Vec3& P, Vec3& L, double& T) {
+        P = L = Vec3::Zero();
+        T = 0;
+        for (size_t b = 0; b < 2; ++b) {
+            const Vec3 v = s.st.body_vel[b] + s.st.body_omega[b].cross(s.st.body_com[b] - s.st.body_pos[b]);
+            P += v;
+            L += s.st.body_com[b].cross(v) + 0.002 * s.st.body_omega[b];
+            T += 0.5 * v.squaredNorm() + 0.5 * 0.002 * s.st.body_omega[b].squaredNorm();
+        }
+    };
+    Vec3 P0, L0, P, L;
+    double T0, T;
+    momentum(P0, L0, T0);
+    double dP = 0, dL = 0;
+    bool touched = false;
+    for (int i = 0; i < 20000; ++i) {
+        s.step(dt);
+        momentum(P, L, T);
+        dP = std::max(dP, (P - P0).norm() / P0.norm());
+        dL = std::max(dL, (L - L0).norm() / std::max(L0.norm(), 1e-3));
+        touched = touched || s.cs.out[0].point.touching;
+    }
+    ASSERT_TRUE(touched) << "the bodies never met";
+    EXPECT_FALSE(s.cs.out[0].point.touching) << "still in contact at the end";
+    EXPECT_GT(s.st.body_vel[1].x(), 0.5) << "the struck body hardly moved";
+    EXPECT_LT(dP, 1e-12);
+    EXPECT_LT(dL, 1e-10);
+    const double dT = std::abs(T - T0) / T0;
+    EXPECT_LT(dT, 5e-5) << "kinetic energy " << T << " J after, " << T0 << " J before";
+    occ_test::record(occ_test::current_test(), "momentum change (relative)", dP, 1e-12, "relative");
+    occ_test::record(occ_test::current_test(), "angular momentum change (relative)", dL, 1e-10, "relative");
+    occ_test::record(occ_test::current_test(), "kinetic energy after separation vs before", dT, 5e-5, "relative");
 }
