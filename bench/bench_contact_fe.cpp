@@ -6,6 +6,11 @@
 //   BM_FeFeContact      fe_contact_forces of a CONTACT.FE_FE upper -> lower (search update,
 //                       node-segment projections, forces), then the work of its forces
 //   BM_MbFeContact      the same with the lower sheet's nodes against a SURFACE.PLANE (MB_FE)
+//   BM_FeFeSolids       CONTACT.FE_FE between two foam blocks of n x n x 1 hexahedra, the upper's
+//                       bottom 0.1 mm into the lower's top (every slave node of that face
+//                       touching), with EDGE_TO_EDGE OFF (second argument 0) and ON (1): what the
+//                       edges cost where they find nothing (the faces' edges are flat, the rims
+//                       meet none)
 // The counter ns_per_node is per contact node; compare BM_*Contact with BM_FeCycle at one n.
 #include <benchmark/benchmark.h>
 
@@ -66,6 +71,41 @@ std::string sheets_deck(int n, bool fe_fe) {
     return o.str();
 }
 
+std::string blocks_deck(int n, bool edges) {
+    std::ostringstream o;
+    o.precision(10);
+    const double l = 0.01;
+    const int nn = (n + 1) * (n + 1);
+    o << "<MADYMO>\n  <CONTROL_ANALYSIS.TIME TIME_END=\"1e-3\" TIME_STEP=\"1e-5\"/>\n"
+      << "  <FUNCTION.XY NAME=\"stress\"><TABLE TYPE=\"XY_PAIR\">| XI YI |\n0 0\n1 1e9\n</TABLE></FUNCTION.XY>\n"
+      << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"stress\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"F\">\n"
+      << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\">| ID X Y Z |\n";
+    const double z[4] = {0, l, l - 1e-4, 2 * l - 1e-4};   // lower block's layers, then the upper's
+    for (int s = 0; s < 4; ++s)
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= n; ++i) o << s * nn + i + (n + 1) * j + 1 << " " << i * l << " " << j * l << " " << z[s] << "\n";
+    o << "      </TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\">| ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
+    int e = 0;
+    for (int b = 0; b < 2; ++b)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const int a = 2 * b * nn + i + (n + 1) * j + 1;
+                o << ++e << " " << b + 1 << " " << a << " " << a + 1 << " " << a + n + 2 << " " << a + n + 1 << " " << a + nn << " "
+                  << a + nn + 1 << " " << a + nn + n + 2 << " " << a + nn + n + 1 << "\n";
+            }
+    o << "      </TABLE>\n"
+      << "      <MATERIAL.ISOLIN NAME=\"Foam\" DENSITY=\"100\" E=\"1e6\" NU=\"0.3\"/>\n"
+      << "      <PROPERTY.SOLID8 NAME=\"Prp\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"Lower\" MATERIAL=\"Foam\" PROPERTY=\"Prp\"/>\n"
+      << "      <PART ID=\"2\" NAME=\"Upper\" MATERIAL=\"Foam\" PROPERTY=\"Prp\"/>\n"
+      << "      <GROUP_FE NAME=\"Lower_grp\" PART_LIST=\"Lower\"/>\n      <GROUP_FE NAME=\"Upper_grp\" PART_LIST=\"Upper\"/>\n"
+      << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.FE_FE NAME=\"C\" MASTER_SURFACE=\"/S/F/Lower_grp\" SLAVE_SURFACE=\"/S/F/Upper_grp\" EDGE_TO_EDGE=\""
+      << (edges ? "ON" : "OFF") << "\"><CONTACT_FORCE.CHAR CHAR=\"chr\"/></CONTACT.FE_FE>\n</MADYMO>\n";
+    return o.str();
+}
+
 struct Rig {
     Model model;
     mb::MbState mb;
@@ -82,11 +122,13 @@ struct Rig {
     }
 };
 
-Model compiled(int n, bool fe_fe) {
-    occ::parser::Deck deck = occ::parser::read_deck_text(sheets_deck(n, fe_fe), "sheets.xml");
+Model compiled_text(const std::string& text) {
+    occ::parser::Deck deck = occ::parser::read_deck_text(text, "bench.xml");
     occ::parser::DeckIndex ix(deck);
     return compile(ix);
 }
+
+Model compiled(int n, bool fe_fe) { return compiled_text(sheets_deck(n, fe_fe)); }
 
 void BM_FeCycle(benchmark::State& bs) {
     const int n = static_cast<int>(bs.range(0));
@@ -97,9 +139,8 @@ void BM_FeCycle(benchmark::State& bs) {
                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-void contact_bench(benchmark::State& bs, bool fe_fe) {
-    const int n = static_cast<int>(bs.range(0));
-    Rig r(compiled(n, fe_fe));
+void contact_bench(benchmark::State& bs, Model model, std::size_t touching) {
+    Rig r(std::move(model));
     const contact::BodyPath path{r.c.body_pos_prev, r.mb.body_pos, r.c.body_rot_prev, r.c.secant, 1e-5};
     const double dt = 0.5 * r.fe.dt_stable;
     const FeSurface& S = r.model.fe_surfaces[static_cast<std::size_t>(r.model.contacts[0].fe_slave)];
@@ -108,16 +149,29 @@ void contact_bench(benchmark::State& bs, bool fe_fe) {
         contact::fe_contact_forces(r.model, path, 0, dt, r.fe, r.cs, {});
         contact::fe_contact_work(r.fe, r.cs, dt);
     }
-    if (r.cs.fe_forced_node.size() < S.nodes.size()) bs.SkipWithError("not every slave node touches");
+    if (r.cs.fe_forced_node.size() < touching) bs.SkipWithError("not every slave node touches");
     bs.counters["ns_per_node"] = benchmark::Counter(static_cast<double>(S.nodes.size()),
                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-void BM_FeFeContact(benchmark::State& bs) { contact_bench(bs, true); }
-void BM_MbFeContact(benchmark::State& bs) { contact_bench(bs, false); }
+std::size_t sheet_nodes(int n) { return static_cast<std::size_t>((n + 1) * (n + 1)); }
+
+void BM_FeFeContact(benchmark::State& bs) {
+    const int n = static_cast<int>(bs.range(0));
+    contact_bench(bs, compiled(n, true), sheet_nodes(n));
+}
+void BM_MbFeContact(benchmark::State& bs) {
+    const int n = static_cast<int>(bs.range(0));
+    contact_bench(bs, compiled(n, false), sheet_nodes(n));
+}
+void BM_FeFeSolids(benchmark::State& bs) {
+    const int n = static_cast<int>(bs.range(0));
+    contact_bench(bs, compiled_text(blocks_deck(n, bs.range(1) != 0)), sheet_nodes(n));   // the upper's bottom face
+}
 
 }  // namespace
 
 BENCHMARK(BM_FeCycle)->Arg(30)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FeFeContact)->Arg(30)->Arg(100)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MbFeContact)->Arg(30)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FeFeSolids)->Args({30, 0})->Args({30, 1})->Unit(benchmark::kMicrosecond);

@@ -81,6 +81,12 @@ struct ContactState {
     std::vector<Vec3> fe_forced_v;               // ... the node's velocity before the cycle's step (v(n-1/2))
     std::vector<std::int8_t> fe_contact_started; // per contact: its slots' states are set (at its first evaluation)
     std::vector<BucketSearch> fe_search;         // per contact: CONTACT.FE_FE's search (built at its first evaluation)
+    // CONTACT.FE_FE EDGE_TO_EDGE: per slave edge of contact c (fe_edge_first[c] + edge) its state,
+    // its master edge in `segment`; per contact the search of master edges by slave edge midpoints
+    std::vector<int> fe_edge_first;
+    std::vector<NodeSlot> fe_edge_slots;
+    std::vector<BucketSearch> fe_edge_search;
+    std::vector<double> fe_edge_mid;             // scratch: the slave edges' midpoints (3 per edge)
     std::vector<Vec3> fe_node_normal;            // scratch: the slave surface's node normals
     std::vector<double> fe_node_k, fe_node_c, fe_node_dt, fe_node_m;   // per FE node: its contact springs summed over
                                                  // the cycle, its elements' step, its mass (the step bound)

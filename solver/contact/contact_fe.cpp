@@ -272,6 +272,13 @@ void push_force(fe::FeState& fe, ContactState& cs, std::int32_t n, const Vec3& F
 }
 
 
+// A segment's area vector: twice its area along its outward normal ((x2 - x0) x (x3 - x1) for a
+// quadrilateral, exact when flat; (x1 - x0) x (x2 - x0) for a triangle).
+Vec3 segment_area_vector(const fe::FeState& fe, const std::array<std::int32_t, 4>& g) {
+    return g[3] < 0 ? Vec3((node_x(fe, g[1]) - node_x(fe, g[0])).cross(node_x(fe, g[2]) - node_x(fe, g[0])))
+                    : Vec3((node_x(fe, g[2]) - node_x(fe, g[0])).cross(node_x(fe, g[3]) - node_x(fe, g[1])));
+}
+
 // The smallest current stable step of a master segment's element.
 double segment_step(const Model& model, const fe::FeState& fe, const FeSurface& M, size_t si) {
     const auto b = static_cast<size_t>(M.segment_block[si]);
@@ -298,9 +305,7 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
     {   // the slave surface's node normals (area-weighted; only their direction matters)
         std::fill(cs.fe_node_normal.begin(), cs.fe_node_normal.begin() + static_cast<std::ptrdiff_t>(S.nodes.size()), Vec3::Zero());
         for (size_t si = 0; si < S.segments.size(); ++si) {
-            const auto& g = S.segments[si];
-            const Vec3 a = g[3] < 0 ? Vec3((node_x(fe, g[1]) - node_x(fe, g[0])).cross(node_x(fe, g[2]) - node_x(fe, g[0])))
-                                    : Vec3((node_x(fe, g[2]) - node_x(fe, g[0])).cross(node_x(fe, g[3]) - node_x(fe, g[1])));
+            const Vec3 a = segment_area_vector(fe, S.segments[si]);
             for (const std::int32_t sl : S.segment_slots[si])
                 if (sl >= 0) cs.fe_node_normal[static_cast<size_t>(sl)] += a;
         }
@@ -426,6 +431,139 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
     }
 }
 
+// EDGE_TO_EDGE: an edge takes part where it is a convex, sharp edge of its solid: its two faces
+// turn by more than kEdgeAngle (on a flat or gently curved surface node to segment covers it)
+// and each face lies behind the other's plane. n: its outward bisector.
+constexpr double kEdgeAngle = 15 * 3.14159265358979323846 / 180;
+
+bool edge_wedge(const fe::FeState& fe, const FeSurface& F, size_t e, Vec3& n) {
+    const auto& sg = F.edge_segments[e];
+    const auto& g0 = F.segments[static_cast<size_t>(sg[0])];
+    const auto& g1 = F.segments[static_cast<size_t>(sg[1])];
+    const Vec3 a0 = segment_area_vector(fe, g0), a1 = segment_area_vector(fe, g1);
+    const double l0 = a0.norm(), l1 = a1.norm();
+    if (!(l0 > 0) || !(l1 > 0)) return false;
+    const Vec3 n0 = a0 / l0, n1 = a1 / l1;
+    if (n0.dot(n1) > std::cos(kEdgeAngle)) return false;
+    auto centre = [&](const std::array<std::int32_t, 4>& g) {
+        Vec3 c = Vec3::Zero();
+        const int k = g[3] < 0 ? 3 : 4;
+        for (int i = 0; i < k; ++i) c += node_x(fe, g[static_cast<size_t>(i)]);
+        return Vec3(c / k);
+    };
+    if ((centre(g1) - centre(g0)).dot(n0) > 0) return false;   // concave: the faces enclose the outside
+    n = (n0 + n1).normalized();
+    return true;
+}
+
+// CONTACT.FE_FE EDGE_TO_EDGE at one cycle: every sharp slave edge against the sharp master edges
+// its search found. Two edges cross where their lines' closest points P (slave) and Q (master)
+// lie inside both (0 < s, t < 1); the push m is the edges' common normal d1 x d2, turned out of
+// the master (along its edge's bisector), and the depth -(P - Q).m. A new contact only where the
+// slave edge was in front at the previous cycle (relative to the master, as for nodes) and the
+// two edges face each other; a touching edge stays on its master edge (5 % slack along both).
+// The force, as a node's (its history in the edge's slot), goes to the slave edge's nodes with
+// the weights (1 - s, s) and, opposite, to the master's with (1 - t, t): P - Q is parallel to m,
+// so momentum and angular momentum are exchanged exactly (frictionless). In self contact each
+// pair of edges is taken once.
+void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe::FeState& fe, ContactState& cs) {
+    const Contact& C = model.contacts[ci];
+    const FeSurface& M = model.fe_surfaces[static_cast<size_t>(C.fe_master)];
+    const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
+    BucketSearch& search = cs.fe_edge_search[ci];
+    if (search.slave_count() != static_cast<int>(S.edges.size()))
+        throw std::logic_error("CONTACT.FE_FE \"" + C.name + "\": its edge search was not built (init_coupling needs the contact state)");
+    double* mid = cs.fe_edge_mid.data();
+    for (size_t e = 0; e < S.edges.size(); ++e) {
+        const Vec3 c = 0.5 * (node_x(fe, S.edges[e][0]) + node_x(fe, S.edges[e][1]));
+        for (int i = 0; i < 3; ++i) mid[3 * e + static_cast<size_t>(i)] = c[i];
+    }
+    search.update(fe.x.data(), mid);
+    const double capture = 0.5 * search.segment_size();   // as a node's: half the master's edge length
+    auto slot_of = [](const FeSurface& F, std::int32_t n) {
+        return static_cast<size_t>(std::lower_bound(F.nodes.begin(), F.nodes.end(), n) - F.nodes.begin());
+    };
+    Vec3& resultant = cs.fe_resultant[ci];
+    NodeSlot* slots = cs.fe_edge_slots.data() + cs.fe_edge_first[ci];
+    for (size_t k = 0; k < S.edges.size(); ++k) {
+        NodeSlot& slot = slots[k];
+        const std::int32_t a = S.edges[k][0], b = S.edges[k][1];
+        const Vec3 p0 = node_x(fe, a), p1 = node_x(fe, b);
+        Vec3 ns;
+        const bool sharp = edge_wedge(fe, S, k, ns);
+        const bool touching = slot.state == kTouching && slot.segment >= 0;
+        int best = -1;
+        EdgeHit best_hit;
+        Vec3 best_m = Vec3::Zero();
+        double best_depth = 0;
+        auto consider = [&](std::int32_t me) {
+            const auto e = static_cast<size_t>(me);
+            const std::int32_t c = M.edges[e][0], d = M.edges[e][1];
+            if (c == a || c == b || d == a || d == b) return;   // neighbours (and itself)
+            if (C.self && me < static_cast<std::int32_t>(k)) return;   // each pair once
+            const bool own = touching && me == slot.segment;
+            const Vec3 q0 = node_x(fe, c), q1 = node_x(fe, d);
+            const EdgeHit h = edge_edge(p0, p1, q0, q1);
+            const double slack = own ? 0.05 : 0.0;
+            if (h.parallel || !(h.s > -slack && h.s < 1 + slack && h.t > -slack && h.t < 1 + slack)) return;
+            Vec3 nm;
+            if (!edge_wedge(fe, M, e, nm)) return;
+            Vec3 m = (p1 - p0).cross(q1 - q0).normalized();
+            if (own ? m.dot(slot.guess) < 0 : m.dot(nm) < 0) m = -m;
+            if (!own && !(m.dot(nm) > 0 && m.dot(ns) < 0)) return;   // the edges face each other
+            const double gap = (h.P - h.Q).dot(m), depth = -gap;
+            if (!(depth > 0) || depth > capture) return;
+            if (!own && !start) {   // it crossed in this cycle: in front of the master edge before
+                const Vec3 vP = (1 - h.s) * node_v(fe, a) + h.s * node_v(fe, b), vQ = (1 - h.t) * node_v(fe, c) + h.t * node_v(fe, d);
+                if (gap - dt * (vP - vQ).dot(m) < 0) return;
+            }
+            if (best >= 0 && !own && depth >= best_depth) return;
+            best = me;
+            best_hit = h;
+            best_m = m;
+            best_depth = depth;
+        };
+        if (sharp) {
+            if (touching) consider(slot.segment);
+            if (best < 0)
+                for (const std::int32_t me : search.candidates(static_cast<int>(k))) consider(me);
+        }
+        NodeHit hit;
+        hit.depth = best >= 0 ? best_depth : -1;
+        hit.normal = best_m;
+        if (start) start_slot(C, hit, slot);
+        const double delta = update_slot(hit, slot);
+        slot.segment = delta > 0 || slot.state == kTouching ? best : -1;
+        if (!(delta > 0)) continue;
+        const auto e = static_cast<size_t>(best);
+        const std::int32_t nodes[4] = {a, b, M.edges[e][0], M.edges[e][1]};
+        const double s = best_hit.s, t = best_hit.t;
+        const double w[4] = {1 - s, s, -(1 - t), -t};   // the force's shares (the master's opposite)
+        Vec3 v_rel = Vec3::Zero();
+        double m_eff = 0, dt_e = std::numeric_limits<double>::infinity();
+        bool any_free = false;
+        for (int i = 0; i < 4; ++i) {
+            const auto n = static_cast<size_t>(nodes[i]);
+            v_rel += w[i] * node_v(fe, nodes[i]);
+            const double mi = model.fe.mass[n];
+            if (mi > 0) m_eff = m_eff > 0 ? std::min(m_eff, mi) : mi;
+            any_free = any_free || !fe.prescribed[n];
+        }
+        for (const std::int32_t sg : S.edge_segments[k]) dt_e = std::min(dt_e, segment_step(model, fe, S, static_cast<size_t>(sg)));
+        for (const std::int32_t sg : M.edge_segments[e]) dt_e = std::min(dt_e, segment_step(model, fe, M, static_cast<size_t>(sg)));
+        const double area = (1 - s) * S.area[slot_of(S, a)] + s * S.area[slot_of(S, b)];
+        Spring spring;
+        const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_m, v_rel, area, m_eff, dt_e, dt, any_free, spring);
+        if (spring.k + spring.c > 0)
+            for (int i = 0; i < 4; ++i)
+                if (!fe.prescribed[static_cast<size_t>(nodes[i])])
+                    node_spring_add(cs, nodes[i], m_eff, dt_e, std::abs(w[i]) * spring.k, std::abs(w[i]) * spring.c);
+        if (F.isZero(0)) continue;
+        for (int i = 0; i < 4; ++i) push_force(fe, cs, nodes[i], w[i] * F);
+        resultant += F;
+    }
+}
+
 }  // namespace
 
 void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactState& cs) {
@@ -463,6 +601,26 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
                 p.depth += r;
                 p.cell += 2 * r;
                 search.init(mesh, S.nodes, C.self, p, fe.x.data());
+            }
+            if (C.edge_to_edge) {
+                // the master's edges as segments (a, b, b), the slave's edges by their midpoints,
+                // the capture reaching half the longest slave edge further
+                SurfaceMesh edges;
+                for (const auto& ed : M.edges) edges.segments.push_back({ed[0], ed[1], ed[1], -1});
+                std::vector<std::int32_t> ids(S.edges.size());
+                double half = 0;
+                for (size_t e = 0; e < S.edges.size(); ++e) {
+                    ids[e] = static_cast<std::int32_t>(e);
+                    const Vec3 pa = node_x(fe, S.edges[e][0]), pb = node_x(fe, S.edges[e][1]);
+                    half = std::max(half, 0.5 * (pb - pa).norm());
+                    for (int i = 0; i < 3; ++i) cs.fe_edge_mid[3 * e + static_cast<size_t>(i)] = 0.5 * (pa[i] + pb[i]);
+                }
+                BucketSearch& es = cs.fe_edge_search[ci];
+                es.init(edges, ids, false, SearchParams{}, fe.x.data(), cs.fe_edge_mid.data());
+                SearchParams p = es.params();
+                p.depth += half;
+                p.cell += 2 * half;
+                es.init(edges, ids, false, p, fe.x.data(), cs.fe_edge_mid.data());
             }
         }
         const std::vector<ContactPair> own{ContactPair{-1, -1, C.characteristic}};
@@ -510,6 +668,18 @@ void init_fe_contacts(const Model& model, ContactState& cs) {
         cs.fe_first[c + 1] = cs.fe_first[c] + n;
     }
     cs.fe_slots.assign(static_cast<size_t>(cs.fe_first[nc]), NodeSlot{});
+    cs.fe_edge_first.assign(nc + 1, 0);
+    size_t edges_max = 0;
+    for (size_t c = 0; c < nc; ++c) {
+        const Contact& C = model.contacts[c];
+        const size_t ne = C.edge_to_edge ? model.fe_surfaces[static_cast<size_t>(C.fe_slave)].edges.size() : 0;
+        cs.fe_edge_first[c + 1] = cs.fe_edge_first[c] + static_cast<int>(ne);
+        nodes_max += 4 * ne;   // an edge pair's four nodes
+        edges_max = std::max(edges_max, ne);
+    }
+    cs.fe_edge_slots.assign(static_cast<size_t>(cs.fe_edge_first[nc]), NodeSlot{});
+    cs.fe_edge_search.assign(nc, BucketSearch{});
+    cs.fe_edge_mid.assign(3 * edges_max, 0.0);
     cs.fe_contact_started.assign(nc, 0);
     cs.fe_search.assign(nc, BucketSearch{});
     cs.fe_node_normal.assign(surface_max, Vec3::Zero());
@@ -575,6 +745,7 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
         cs.fe_contact_started[ci] = 1;
         if (C.kind == ContactKind::FeFe) {
             fe_fe_forces(model, ci, dt, start, fe, cs);
+            if (C.edge_to_edge) fe_fe_edge_forces(model, ci, dt, start, fe, cs);
             continue;
         }
         const size_t nn = S.nodes.size();
@@ -647,7 +818,8 @@ std::string fe_contact_summary(const Model& model) {
         if (C.kind == ContactKind::FeFe) {
             const FeSurface& M = model.fe_surfaces[static_cast<size_t>(C.fe_master)];
             const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
-            o << "  " << C.name << " (CONTACT.FE_FE" << (C.self ? ", self contact" : "") << "): " << S.nodes.size()
+            o << "  " << C.name << " (CONTACT.FE_FE" << (C.self ? ", self contact" : "")
+              << (C.edge_to_edge ? ", edge to edge: " + std::to_string(S.edges.size()) + " slave edge(s)" : std::string()) << "): " << S.nodes.size()
               << " node(s) of GROUP_FE \"" << S.name << "\" against " << M.segments.size() << " segment(s) of \"" << M.name
               << "\", " << (C.characteristic >= 0 ? model.characteristics[static_cast<size_t>(C.characteristic)].name
                                                    : std::string("penalty from the elements"))

@@ -195,8 +195,24 @@ void fill_nodes(SurfaceMesh& m) {
     m.nodes.erase(std::unique(m.nodes.begin(), m.nodes.end()), m.nodes.end());
 }
 
+EdgeHit edge_edge(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+    // minimise |P - Q|^2 over (s, t): the 2 x 2 normal equations (Ericson, Real-Time Collision
+    // Detection, 2005, 5.1.8) [a -b; b -e] (s, t) = (-c, -f)
+    EdgeHit h;
+    const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+    const double a = d1.squaredNorm(), e = d2.squaredNorm(), b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r);
+    const double det = a * e - b * b;
+    if (!(det > 1e-20 * a * e)) return h;   // |d1 x d2|^2 = det: parallel to 1e-10
+    h.parallel = false;
+    h.s = (b * f - c * e) / det;
+    h.t = (a * f - b * c) / det;
+    h.P = p0 + h.s * d1;
+    h.Q = q0 + h.t * d2;
+    return h;
+}
+
 void BucketSearch::init(const SurfaceMesh& master, std::span<const std::int32_t> slave_nodes, bool self, SearchParams p,
-                        const double* x) {
+                        const double* x, const double* xs) {
     SurfaceMesh m{master.segments, {}};
     fill_nodes(m);
     seg_ = std::move(m.segments);
@@ -220,29 +236,29 @@ void BucketSearch::init(const SurfaceMesh& master, std::span<const std::int32_t>
     if (!(p.margin > 0)) p.margin = 0.25 * size_;
     if (!(p.cell > 0)) p.cell = size_ + 2 * (p.depth + p.margin);
     params_ = p;
-    rebuild(x);
+    rebuild(x, xs);
     reserve_slack(entry_);
     reserve_slack(cand_);
     reserve_slack(big_);
     if (start_.capacity() < 2 * start_.size()) start_.reserve(2 * start_.size());   // one doubling of B
 }
 
-bool BucketSearch::update(const double* x) {
-    const double ds = max_displacement(x, slave_, xs_ref_);
+bool BucketSearch::update(const double* x, const double* xs) {
+    const double ds = max_displacement(xs ? xs : x, slave_, xs_ref_);
     const double dm = max_displacement(x, master_nodes_, xm_ref_);
     if (ds + dm <= params_.margin) return false;
-    rebuild(x);
+    rebuild(x, xs);
     return true;
 }
 
-void BucketSearch::rebuild(const double* x) {
-    gather(x, slave_, xs_ref_);
+void BucketSearch::rebuild(const double* x, const double* xs) {
+    gather(xs ? xs : x, slave_, xs_ref_);
     gather(x, master_nodes_, xm_ref_);
-    bin(x);
+    bin(x, xs ? xs : x);
     ++rebuilds_;
 }
 
-void BucketSearch::bin(const double* x) {
+void BucketSearch::bin(const double* x, const double* xs) {
     const std::size_t nseg = seg_.size(), ns = slave_.size();
     const double r = params_.depth + params_.margin, inv = 1 / params_.cell;
     // 1. inflated boxes and their least corner
@@ -334,7 +350,7 @@ void BucketSearch::bin(const double* x) {
     };
     for (std::size_t k = 0; k < ns; ++k) {
         const std::int32_t me = slave_[k];
-        const double* p = x + 3 * static_cast<std::size_t>(me);
+        const double* p = xs + 3 * static_cast<std::size_t>(me);
         const std::uint64_t key = static_cast<std::uint64_t>(cell_of(p[0], origin_[0], inv)) +
                                   sx * static_cast<std::uint64_t>(cell_of(p[1], origin_[1], inv)) +
                                   sy * static_cast<std::uint64_t>(cell_of(p[2], origin_[2], inv));

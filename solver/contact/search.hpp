@@ -69,6 +69,16 @@ struct SegmentHit {
 // A degenerate segment (zero area) gives inside = false and a zero normal.
 SegmentHit node_segment(const double* x, const Segment& seg, const Vec3& p, double edge_tol = 1e-6);
 
+// The closest points of two straight edges, P = p0 + s (p1 - p0) and Q = q0 + t (q1 - q0), of
+// the lines through them (s, t unbounded: the caller decides whether they lie on the edges).
+// parallel: the edges are parallel to 1e-10 of their lengths' product (no single pair).
+struct EdgeHit {
+    bool parallel = true;
+    double s = 0, t = 0;
+    Vec3 P = Vec3::Zero(), Q = Vec3::Zero();
+};
+EdgeHit edge_edge(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1);
+
 // ---- broad phase ------------------------------------------------------------------------------
 
 struct SurfaceMesh {                 // a contact surface: its segments and its nodes
@@ -104,9 +114,10 @@ public:
     // master: the segments (copied; master.nodes is recomputed, not trusted); slave_nodes: the
     // node indices to test (copied). self: the slave nodes are the master surface's own (self
     // contact): a node is then never paired with a segment it belongs to. x: the positions.
-    // Builds the candidate list once.
+    // xs: where the slave points are, when they are not nodes of x (the midpoints of edges for
+    // edge-to-edge contact: slave_nodes then index xs); null: x. Builds the candidate list once.
     void init(const SurfaceMesh& master, std::span<const std::int32_t> slave_nodes, bool self, SearchParams p,
-              const double* x);
+              const double* x, const double* xs = nullptr);
 
     // Every FE cycle, with the current positions. With d_s and d_m the largest displacements
     // (max-norm, |dx|_inf) of a slave and of a master node since the last build, rebuilds when
@@ -121,10 +132,10 @@ public:
     // Allocation: none while the candidate count and the grid's entry count stay below what
     // the vectors already hold (they keep their capacity, with 25 % slack from the first build);
     // a deformation that adds candidates may grow them the first few times.
-    bool update(const double* x);
+    bool update(const double* x, const double* xs = nullptr);
 
     // Rebuilds now, whatever the displacements (update calls it; also for benchmarks).
-    void rebuild(const double* x);
+    void rebuild(const double* x, const double* xs = nullptr);
 
     // The candidate segments (indices into master.segments) of slave node k (index into
     // slave_nodes): exactly those whose box inflated by depth + margin held the node at the
@@ -144,7 +155,7 @@ public:
     std::size_t memory_bytes() const;                          // held by the vectors (capacity)
 
 private:
-    void bin(const double* x);
+    void bin(const double* x, const double* xs);
 
     std::vector<Segment> seg_;
     std::vector<std::int32_t> master_nodes_, slave_;

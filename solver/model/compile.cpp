@@ -877,6 +877,7 @@ private:
         C.fe_master = fe_surface_index(*side[0]);
         C.fe_slave = fe_surface_index(*side[1]);
         C.self = C.fe_master == C.fe_slave;
+        C.edge_to_edge = ix_.str(r, "EDGE_TO_EDGE") == "ON";
         FeSurface& M = m_.fe_surfaces[static_cast<size_t>(C.fe_master)];
         const FeSurface& S = m_.fe_surfaces[static_cast<size_t>(C.fe_slave)];
         if (M.segments.empty())
@@ -885,6 +886,9 @@ private:
         if (const int turned = orient_sheets(ix_, m_, *side[0], M); turned > 0)
             warn(r, "MASTER_SURFACE", std::to_string(turned) + " shell segment(s) of GROUP_FE \"" + M.name +
                                           "\" were turned to agree with their neighbours (their node order differs)");
+        if (C.edge_to_edge && (S.edges.empty() || M.edges.empty()))
+            warn(r, "EDGE_TO_EDGE", "GROUP_FE \"" + (S.edges.empty() ? S.name : M.name) +
+                                        "\" has no edges of solid faces (edges of shells are not built): EDGE_TO_EDGE does nothing");
         const ContactForce f = contact_force_char(r);
         if (f.type == "COMBINED")
             ix_.fail(*f.record, "CONTACT_TYPE", "COMBINED is built for CONTACT.MB_MB only: give the contact its own CHAR, "

@@ -938,6 +938,28 @@ FeSurface fe_surface(const DeckIndex& ix, const Model& m, const FeGroups& groups
         }
         S.elem_first.push_back(static_cast<std::int32_t>(S.elem_block.size()));
     }
+    // the edges of the solids' faces (edge-to-edge contact; a sheet's edges are left out) with
+    // the two faces that share them, sorted by their nodes
+    std::vector<std::array<std::int32_t, 3>> half;   // (a < b, segment)
+    for (size_t s = 0; s < S.segments.size(); ++s) {
+        if (S.segment_half_thickness[s] > 0) continue;
+        const auto& seg = S.segments[s];
+        const int k = seg[3] < 0 ? 3 : 4;
+        for (int i = 0; i < k; ++i) {
+            const std::int32_t a = seg[static_cast<size_t>(i)], b = seg[static_cast<size_t>((i + 1) % k)];
+            half.push_back({std::min(a, b), std::max(a, b), static_cast<std::int32_t>(s)});
+        }
+    }
+    std::sort(half.begin(), half.end());
+    for (size_t i = 0; i < half.size();) {
+        size_t j = i + 1;
+        while (j < half.size() && half[j][0] == half[i][0] && half[j][1] == half[i][1]) ++j;
+        if (j - i == 2) {   // a closed surface's edge; an open rim (one face) or a non-manifold edge has no wedge
+            S.edges.push_back({half[i][0], half[i][1]});
+            S.edge_segments.push_back({half[i][2], half[i + 1][2]});
+        }
+        i = j;
+    }
     return S;
 }
 

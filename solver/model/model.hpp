@@ -268,6 +268,9 @@ struct FeSurface {
     std::vector<std::array<std::int32_t, 4>> segment_slots;
     std::vector<std::int32_t> segment_block, segment_element;
     std::vector<double> segment_half_thickness;
+    // the edges of its solids' faces shared by exactly two of them (node indices, a < b) and
+    // those two segments (edge-to-edge contact, CONTACT.FE_FE EDGE_TO_EDGE)
+    std::vector<std::array<std::int32_t, 2>> edges, edge_segments;
     parser::SourceLoc loc;
 };
 
@@ -295,6 +298,7 @@ struct Contact {
     int fe_slave = -1;            // MbFe, FeFe: index into Model::fe_surfaces
     int fe_master = -1;           // FeFe
     bool self = false;            // FeFe: master and slave are one surface
+    bool edge_to_edge = false;    // FeFe: EDGE_TO_EDGE=ON, the solids' edges against each other too
     int characteristic = -1;      // FeFe: CONTACT_FORCE.CHAR CHAR, -1 the elements' penalty
     InitialPenetration initial = InitialPenetration::None;
     double friction = 0;          // FRIC_COEF

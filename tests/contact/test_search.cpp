@@ -629,3 +629,32 @@ TEST(ContactBucketSearch, PenetratingNodesAreFound) {
 }
 
 }  // namespace
+
+// edge_edge: for random skew edges, built from a known closest pair (P, Q = P - g m, m normal to
+// both directions, P and Q at chosen parameters s, t), the function returns those parameters
+// and points to round-off (1e-12 of the edges' size: a 2 x 2 solve of condition about
+// 1 / sin^2 of the angle between the edges, kept above 0.1 here); near-parallel edges report
+// parallel.
+TEST(EdgeEdge, ClosestPointsOfSkewEdges) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1), par(-0.5, 1.5);
+    double worst = 0;
+    int tried = 0;
+    while (tried < 2000) {
+        const Vec3 d1(u(rng), u(rng), u(rng)), d2(u(rng), u(rng), u(rng));
+        const Vec3 c = d1.cross(d2);
+        if (c.norm() < 0.1 * d1.norm() * d2.norm()) continue;
+        ++tried;
+        const Vec3 m = c.normalized(), P(u(rng), u(rng), u(rng));
+        const double s = par(rng), t = par(rng), g = u(rng);
+        const Vec3 Q = P - g * m, p0 = P - s * d1, q0 = Q - t * d2;
+        const ct::EdgeHit h = ct::edge_edge(p0, p0 + d1, q0, q0 + d2);
+        ASSERT_FALSE(h.parallel);
+        worst = std::max({worst, std::abs(h.s - s), std::abs(h.t - t), (h.P - P).norm(), (h.Q - Q).norm()});
+    }
+    EXPECT_LT(worst, 1e-12);
+    const Vec3 a(0, 0, 0), b(1, 0, 0);
+    EXPECT_TRUE(ct::edge_edge(a, b, Vec3(0, 1, 0), Vec3(1, 1, 1e-12)).parallel);
+    EXPECT_FALSE(ct::edge_edge(a, b, Vec3(0, 1, 0), Vec3(1, 1, 1e-3)).parallel);
+    occ_test::record(occ_test::current_test(), "closest points of skew edges vs construction", worst, 1e-12, "absolute");
+}

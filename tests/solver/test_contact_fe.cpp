@@ -832,3 +832,138 @@ TEST(ContactMbFe, RubberCubeSlidesDownATiltedPlaneAsCoulombSays) {
     EXPECT_LT(err, 0.01) << "slid " << centre_x() - x0 << " m, Coulomb " << expected << " m";
     occ_test::record(occ_test::current_test(), "distance after 0.1 s vs g (sin a - mu cos a) t^2 / 2", err, 0.01, "relative");
 }
+
+namespace {
+
+// Two rubber cubes (edge 20 mm, n^3 hexahedra each, 8 g) turned to present an edge to each
+// other: A by 45 degrees about x (its lowest edge along x), B about y (its highest along y),
+// A above B with `gap` between the edges, which cross at their middles; one FE model, A's group
+// the slave, B's the master (self: both cubes one group in contact with itself). A linear FORCE
+// characteristic k (N per node, or per edge pair).
+std::string crossed_cubes_deck(int n, double gap, double k, bool edges, double t_end, double h, bool self = false) {
+    const double a = 0.02, s2 = std::sqrt(0.5), lift = a * s2 + 0.5 * gap;
+    const fe::BoxMesh cube = fe::box_mesh(n, n, n, {a, a, a}, {-a / 2, -a / 2, -a / 2});
+    const int nn = cube.node_count();
+    std::ostringstream o;
+    o.precision(17);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"" << t_end << "\" TIME_STEP=\"" << h << "\" INT_MTH=\"EULER\"/>\n"
+      << occ::solver::testing::function("edge_force", "0 0\n1 " + std::to_string(k) + "\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"Edge_chr\" LOAD_FUNC=\"edge_force\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"Cubes\">\n"
+      << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
+    for (int c = 0; c < 2; ++c)
+        for (int i = 0; i < nn; ++i) {
+            const double x = cube.x[3 * i], y = cube.x[3 * i + 1], z = cube.x[3 * i + 2];
+            const Vec3 p = c == 0 ? Vec3(x, s2 * (y - z), s2 * (y + z) + lift)    // about x
+                                  : Vec3(s2 * (x + z), y, s2 * (z - x) - lift);   // about y
+            o << "      " << c * nn + i + 1 << " " << p.x() << " " << p.y() << " " << p.z() << "\n";
+        }
+    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
+    const size_t ne = cube.hexa.size() / 8;
+    for (int c = 0; c < 2; ++c)
+        for (size_t e = 0; e < ne; ++e) {
+            o << "      " << c * ne + e + 1 << " " << c + 1;
+            for (int q = 0; q < 8; ++q) o << " " << cube.hexa[8 * e + q] + 1 + c * nn;
+            o << "\n";
+        }
+    o << "      ]]></TABLE>\n"
+      << "      <MATERIAL.ISOLIN NAME=\"Rubber\" DENSITY=\"1000\" E=\"1e7\" NU=\"0.3\"/>\n"
+      << "      <PROPERTY.SOLID8 NAME=\"Prp\" FULL_INT=\"ON\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"A_prt\" MATERIAL=\"Rubber\" PROPERTY=\"Prp\"/>\n"
+      << "      <PART ID=\"2\" NAME=\"B_prt\" MATERIAL=\"Rubber\" PROPERTY=\"Prp\"/>\n"
+      << "      <GROUP_FE NAME=\"A_grp\" PART_LIST=\"A_prt\"/>\n      <GROUP_FE NAME=\"B_grp\" PART_LIST=\"B_prt\"/>\n"
+      << "      <GROUP_FE NAME=\"AB_grp\" PART_LIST=\"A_prt B_prt\"/>\n"
+      << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.FE_FE NAME=\"Cross\" MASTER_SURFACE=\"/S/Cubes/" << (self ? "AB" : "B")
+      << "_grp\" SLAVE_SURFACE=\"/S/Cubes/" << (self ? "AB" : "A") << "_grp\" EDGE_TO_EDGE=\""
+      << (edges ? "ON" : "OFF") << "\">\n    <CONTACT_FORCE.CHAR CHAR=\"Edge_chr\"/>\n  </CONTACT.FE_FE>\n";
+    return o.str();
+}
+
+}  // namespace
+
+// Edge to edge: cube A falls at v0 = 1 m/s onto cube B at rest, edge across edge. No node of
+// either meets a face of the other (the crossing is mid-element: n = 3), so node to segment
+// sees nothing until the cubes are a third of an element into each other, and with one
+// element per cube (its nodes the corners) half the cube: they pass through. With
+// EDGE_TO_EDGE the edges push apart at the crossing:
+// - the deepest crossing against the contact spring's: a rigid pair of reduced mass mu = m / 2
+//   on the spring k stops within v0 sqrt(mu / k) = 0.80 mm; the rubber's own give at the edge
+//   adds (its local stiffness, about E times the element's size, is ten times k), so bound 1.5
+//   times that; without the edges the same run goes past 3 mm (checked, so the test can fail);
+// - the cubes swap their velocities as rigid bodies would (equal masses, the force through both
+//   centres by symmetry): the contact lasts pi sqrt(mu / k) = 2.5 ms, six times the cubes'
+//   lowest period (about 2 a / c = 0.4 ms), so little is left ringing: 3 % of v0;
+// - momentum and angular momentum exactly (the four nodes' forces are along P - Q): 1e-12, 1e-10;
+// - frictionless and elastic, the energy after they part is the impact's, within the issue's 1 %.
+// The same with both cubes one group in self contact: each pair of edges is taken once, so the
+// deepest crossing is the two groups' within 5 % (taken twice, the spring doubles: 1 / sqrt(2)).
+TEST(ContactFeFe, EdgesCrossingWhereNoNodeMeetsAFacePushApart) {
+    const double v0 = 1, k = 6.3e3, h = 1e-5, t_end = 6e-3, gap = 2e-4;
+    struct Outcome {
+        double deepest = 0, dP = 0, dL = 0, va = 0, vb = 0, energy = 0;
+    };
+    auto run = [&](bool edges, bool self) {
+        occ_test::HybridRun r(model_of(crossed_cubes_deck(3, gap, k, edges, t_end, h, self), "crossed_cubes"));
+        const size_t nn = r.model.fe.node_ids.size(), half = nn / 2;
+        for (size_t i = 0; i < half; ++i) r.fe.v[3 * i + 2] = -v0;   // cube A falls
+        auto moments = [&](Vec3& P, Vec3& L) {
+            P = L = Vec3::Zero();
+            for (size_t i = 0; i < nn; ++i) {
+                const Vec3 x(r.fe.x[3 * i], r.fe.x[3 * i + 1], r.fe.x[3 * i + 2]), v(r.fe.v[3 * i], r.fe.v[3 * i + 1], r.fe.v[3 * i + 2]);
+                P += r.model.fe.mass[i] * v;
+                L += r.model.fe.mass[i] * x.cross(v);
+            }
+        };
+        Vec3 P0, L0, P, L;
+        moments(P0, L0);
+        Outcome out;
+        const double m_cube = 1000 * 0.02 * 0.02 * 0.02;
+        for (long i = 0; i < std::llround(t_end / h) && !r.fe.failed; ++i) {
+            r.step();
+            double low = 1e9, top = -1e9;   // A's lowest and B's highest node
+            for (size_t q = 0; q < nn; ++q) (q < half ? low : top) = q < half ? std::min(low, r.fe.x[3 * q + 2]) : std::max(top, r.fe.x[3 * q + 2]);
+            out.deepest = std::max(out.deepest, top - low);
+            moments(P, L);
+            out.dP = std::max(out.dP, (P - P0).norm() / (m_cube * v0));
+            out.dL = std::max(out.dL, (L - L0).norm() / (m_cube * v0 * 0.02));
+        }
+        for (size_t q = 0; q < nn; ++q) (q < half ? out.va : out.vb) += r.model.fe.mass[q] * r.fe.v[3 * q + 2] / m_cube;
+        const fe::FeEnergies e = fe::energies(r.model.fe, r.fe);
+        out.energy = (e.kinetic + e.internal + e.hourglass) / (0.5 * m_cube * v0 * v0) - 1;
+        return out;
+    };
+    const Outcome on = run(true, false), off = run(false, false), self = run(true, true);
+    const double mu = 0.5 * 1000 * 0.02 * 0.02 * 0.02, rigid = v0 * std::sqrt(mu / k);
+    EXPECT_GT(off.deepest, 3e-3) << "without EDGE_TO_EDGE the edges were still stopped: the test shows nothing";
+    EXPECT_LT(on.deepest, 1.5 * rigid) << "the edges crossed by " << on.deepest << " m; the contact spring's " << rigid << " m";
+    EXPECT_GT(on.deepest, 0.5 * rigid) << "they hardly touched";
+    const double swap = std::max(std::abs(on.va), std::abs(on.vb + v0)) / v0;
+    EXPECT_LT(swap, 0.03) << "A " << on.va << " m/s, B " << on.vb << " m/s after; rigid: 0 and " << -v0;
+    EXPECT_LT(on.dP, 1e-12);
+    EXPECT_LT(on.dL, 1e-10);
+    EXPECT_LT(std::abs(on.energy), 0.01);
+    EXPECT_NEAR(self.deepest / on.deepest, 1, 0.05) << "self contact: the edges crossed by " << self.deepest << " m";
+    EXPECT_LT(std::max(std::abs(self.va), std::abs(self.vb + v0)) / v0, 0.03) << "self contact";
+    EXPECT_LT(std::abs(self.energy), 0.01) << "self contact";
+    EXPECT_LT(self.dL, 1e-10) << "self contact";
+    const std::string t = occ_test::current_test();
+    occ_test::record(t, "energy after vs before", std::abs(on.energy), 0.01, "relative");
+    occ_test::record(t, "deepest crossing / the contact spring's (rigid) depth", on.deepest / rigid, 1.5, "ratio");
+    occ_test::record(t, "velocities after vs the rigid swap", swap, 0.03, "of v0");
+    occ_test::record(t, "momentum, worst over the run", on.dP, 1e-12, "relative");
+    occ_test::record(t, "angular momentum, worst over the run", on.dL, 1e-10, "relative");
+}
+
+// EDGE_TO_EDGE between shell sheets (which have no solid edges) is a warning with the
+// contact's line, not silence: the option would do nothing.
+TEST(ContactFeFe, EdgeToEdgeWithoutSolidEdgesIsWarned) {
+    std::string deck = overlapping_sheets("NONE");
+    const std::string key = "INITIAL_TYPE=\"NONE\"";
+    deck.replace(deck.find(key), key.size(), key + " EDGE_TO_EDGE=\"ON\"");
+    const Model m = model_of(deck, "edge_sheets");
+    const bool warned = std::any_of(m.warnings.begin(), m.warnings.end(), [](const std::string& w) {
+        return w.find("EDGE_TO_EDGE") != std::string::npos && w.find("does nothing") != std::string::npos;
+    });
+    EXPECT_TRUE(warned);
+}
