@@ -77,7 +77,8 @@ double evaluate(const Ellipsoid& e, const Vec3& d, Vec3* x_out, Mat3* H) {
 
 // The cylinder's h, x and H (geometry.hpp).
 double evaluate(const Cylinder& c, const Vec3& d, Vec3* x_out, Mat3* H) {
-    const double rho = std::hypot(d[1], d[2]);
+    double rho = std::hypot(d[1], d[2]);
+    if (rho <= 1e-14 * std::abs(d[0])) rho = 0;   // on the axis to round-off (a turned frame's axis): the face
     const double h = c.half_length * std::abs(d[0]) + c.radius * rho;
     if (x_out) {
         const double sx = d[0] > 0 ? 1.0 : d[0] < 0 ? -1.0 : 0.0;   // on the side: the segment's middle
@@ -358,10 +359,32 @@ CylinderPair::Min equator_minimum(const CylinderPair& P, const Vec3& guess) {
 // minimum of g over the sphere: the one-sided slopes off it, l -+ w (side) and r - rho (end),
 // are not negative, w and rho being the axial and radial coordinates of the ellipsoid's deepest
 // point in the cylinder's frame.
+// The ellipsoid's deepest point along -d in the cylinder's frame.
+Vec3 deepest_local(const CylinderPair& P, const Vec3& d) {
+    return P.Rm.transpose() * (P.Rs * support_point(P.es, -(P.Rs.transpose() * d)) + P.D);
+}
+
 bool ridge_is_minimum(const CylinderPair& P, const Vec3& d, bool end) {
-    const Vec3 q = P.Rm.transpose() * (P.Rs * support_point(P.es, -(P.Rs.transpose() * d)) + P.D);
+    const Vec3 q = deepest_local(P, d);
     const double slack = 1e-12 * P.L;
     return end ? std::hypot(q[1], q[2]) <= P.em.radius + slack : std::abs(q[0]) <= P.em.half_length + slack;
+}
+
+// A start for Newton off a ridge or end candidate that is not a minimum: turned by 1e-3 rad
+// towards where g falls (towards the deepest point's radial direction from an end, its axial
+// side from the side). On the kink itself the support point is the middle of its set and the
+// Newton model points nowhere useful (a step uphill, every line search failing).
+Vec3 off_ridge(const CylinderPair& P, const Vec3& d, bool end) {
+    const Vec3 q = deepest_local(P, d);
+    Vec3 towards;
+    if (end) {
+        const double rho = std::hypot(q[1], q[2]);
+        if (!(rho > 0)) return d;
+        towards = P.Rm * Vec3(0, q[1] / rho, q[2] / rho);
+    } else {
+        towards = (q[0] > 0 ? 1.0 : -1.0) * P.Rm.col(0);
+    }
+    return (std::cos(1e-3) * d + std::sin(1e-3) * towards).normalized();
 }
 
 }  // namespace
@@ -452,7 +475,7 @@ ContactPoint cylinder_ellipsoid(const Vec3& cc, const Mat3& Rc, const Cylinder& 
         const double along = std::abs(gd.dot(axis));
         const bool on_ridge = along < 1e-9 || along > 1 - 1e-12;
         if (best.g >= 0 && (!on_ridge || where == kRim || !ridge_is_minimum(P, best.d, where == kEnd)))
-            consider(P.minimise(on_ridge && where != kRim ? best.d : gd, kMaxNewton), kRim);
+            consider(P.minimise(on_ridge && where != kRim ? off_ridge(P, best.d, where == kEnd) : gd, kMaxNewton), kRim);
     } else if (best.g >= 0) {
         // cold: rim contacts from the line of centres and +- the ellipsoid's axes, the least polished
         CylinderPair::Min rim{std::numeric_limits<double>::infinity(), axis, Vec3::Zero(), Vec3::Zero()};

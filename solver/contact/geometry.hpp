@@ -83,7 +83,9 @@ ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, c
 // continuously as it tilts): point_master is that centroid projected onto the plane,
 // point_slave = point_master - penetration n. Touching when 0 < penetration < h_C(n) + h_C(-n)
 // and point_master lies inside the parallelogram. The centroid is integrated over the axis,
-// the sections being circular segments of closed-form area and moment (geometry.cpp).
+// the sections being circular segments of closed-form area and moment (geometry.cpp): 8-point
+// Gauss between the stations where a section turns wholly wet or dry, so the line's place
+// across the axis is good to about 5e-5 r (the section's (1 - t^2)^(3/2) behaviour at its ends).
 ContactPoint cylinder_plane(const Vec3& c, const Mat3& R, const Cylinder& cyl, const Vec3& p1, const Vec3& e1,
                             const Vec3& e2);
 
@@ -122,8 +124,9 @@ ContactPoint ellipsoid_ellipsoid(const Vec3& cm, const Mat3& Rm, const Ellipsoid
 // contacts. A side or end candidate is a local minimum of g exactly when the ellipsoid's
 // deepest point lies over the side (its axial coordinate within +- l) or over the face (its
 // distance from the axis within r); with a warm start on the ridge the Newton search runs only
-// when the candidate is not one. point_slave = the ellipsoid's deepest point, point_master =
-// point_slave + delta d* (on the cylinder's surface). Apart: penetration < 0 as
+// when the candidate is not one, started just off the ridge towards where g falls. point_slave =
+// the ellipsoid's deepest point, point_master = point_slave + delta d* (on the cylinder's
+// surface to the minimisation's tolerance: a few nm at a rim). Apart: penetration < 0 as
 // ellipsoid_ellipsoid.
 ContactPoint cylinder_ellipsoid(const Vec3& cc, const Mat3& Rc, const Cylinder& cyl, const Vec3& ce, const Mat3& Re,
                                 const Ellipsoid& es, const Vec3& guess = Vec3::Zero());
