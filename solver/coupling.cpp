@@ -150,7 +150,7 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
     if (!std::isfinite(c.fe_step)) c.fe_step = 0;   // nothing deformable (only rigid / NULL parts)
 }
 
-long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c) {
+long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, contact::ContactState* contacts) {
     const fe::FeModel& F = model.fe;
     double longest = 0;
     for (const fe::FeModelInfo& m : F.models) longest = std::max(longest, m.settle_time);
@@ -170,6 +170,10 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
     at_rest();   // supports held: the bodies have not started
     const double t0 = fe.time;
     const auto cycles = static_cast<long>(std::ceil(longest / c.fe_step));
+    const bool with_contacts = contacts && contact::has_fe_contacts(model);
+    const std::vector<Vec3> still(model.bodies.size(), Vec3::Zero());
+    const contact::BodyPath path{mb.body_pos, mb.body_pos, mb.body_rot, still, c.fe_step};   // the bodies held
+    const CycleContacts cycle_contacts = with_contacts ? CycleContacts{contacts, &path, 0} : CycleContacts{};
     for (long j = 0; j < cycles && !fe.failed; ++j) {
         // A model stops settling (frozen) once its own time is over.
         for (std::size_t i = 0; i < F.node_ids.size(); ++i) {
@@ -180,9 +184,10 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
             }
         }
         fe.time = t0;   // the system accelerations of TIME_START throughout
-        fe_cycle(model, fe, c, c.fe_step, {});
+        fe_cycle(model, fe, c, c.fe_step, {}, cycle_contacts);
+        if (with_contacts) contact::fe_contact_reactions(*contacts, c.fe_step);   // the last cycle's stays
     }
-    (void)mb;
+    if (with_contacts) contacts->fe_work = contacts->fe_work_free = 0;
     fe.time = t0;
     fe.prescribed = prescribed;
     fe.mass_damping.clear();

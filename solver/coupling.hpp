@@ -65,7 +65,13 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
 // the system accelerations of TIME_START and mass-proportional damping; then velocities are
 // zeroed and the work counters reset, the deformation and stress kept. Returns the cycles
 // run. After init_coupling, before the first step.
-long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c);
+// `contacts` (or null): the run's contact state. Its FE contacts act during the settling (a
+// flesh settles onto its seat, a foam against its neighbour) against the bodies where they
+// start, at rest; the bodies take no reaction then (they are held), and begin the run with the
+// last settling cycle's (as they begin with the settled supports'). The contact work of the
+// settling is not the run's: it is reset with the other counters.
+long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c,
+            contact::ContactState* contacts = nullptr);
 
 // 1. Adds the averaged reactions of the last cycles to the bodies (after mb::clear_loads).
 void apply_support_loads(const Model& model, mb::MbState& mb, Coupling& c);

@@ -71,7 +71,7 @@ RunResult simulate(const Model& model, output::RunWriter& writer, const RunOptio
             fe::init(model.fe, model.functions, fe_state);
             fe_state.time = c.time_start;
             init_coupling(model, state, fe_state, coupling, dt, &contacts);
-            settle(model, state, fe_state, coupling);   // INITIAL.FE_MODEL (none: nothing)
+            settle(model, state, fe_state, coupling, &contacts);   // INITIAL.FE_MODEL (none: nothing)
             recorder.attach_fe(&fe_state);
             stats.dt_min = dt / coupling.cycles;
             stats.dt_max = dt / *std::min_element(coupling.model_cycles.begin(), coupling.model_cycles.end());

@@ -279,6 +279,21 @@ Vec3 segment_area_vector(const fe::FeState& fe, const std::array<std::int32_t, 4
                     : Vec3((node_x(fe, g[2]) - node_x(fe, g[0])).cross(node_x(fe, g[3]) - node_x(fe, g[1])));
 }
 
+// The slave surface's node area vectors at this cycle, cs.fe_node_normal[j]: the sum over node
+// j's segments of its share of their area along their outward normal. A pressure p pushing
+// the node along n gives it the force p |n . A_j|: the area of its faces that n presses on (a
+// block's edge node pressed on its bottom face carries that face's share, not its side
+// faces'). Its direction is the node's outward normal (the facing test of FE_FE).
+void node_area_vectors(const fe::FeState& fe, const FeSurface& S, ContactState& cs) {
+    std::fill(cs.fe_node_normal.begin(), cs.fe_node_normal.begin() + static_cast<std::ptrdiff_t>(S.nodes.size()), Vec3::Zero());
+    for (size_t si = 0; si < S.segments.size(); ++si) {
+        const int k = S.segments[si][3] < 0 ? 3 : 4;
+        const Vec3 a = segment_area_vector(fe, S.segments[si]) / (2.0 * k);   // |a| is twice the area
+        for (const std::int32_t sl : S.segment_slots[si])
+            if (sl >= 0) cs.fe_node_normal[static_cast<size_t>(sl)] += a;
+    }
+}
+
 // The smallest current stable step of a master segment's element.
 double segment_step(const Model& model, const fe::FeState& fe, const FeSurface& M, size_t si) {
     const auto b = static_cast<size_t>(M.segment_block[si]);
@@ -302,14 +317,7 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
         throw std::logic_error("CONTACT.FE_FE \"" + C.name + "\": its search was not built (init_coupling needs the contact state)");
     search.update(fe.x.data());
     const double capture = search.params().depth;
-    {   // the slave surface's node normals (area-weighted; only their direction matters)
-        std::fill(cs.fe_node_normal.begin(), cs.fe_node_normal.begin() + static_cast<std::ptrdiff_t>(S.nodes.size()), Vec3::Zero());
-        for (size_t si = 0; si < S.segments.size(); ++si) {
-            const Vec3 a = segment_area_vector(fe, S.segments[si]);
-            for (const std::int32_t sl : S.segment_slots[si])
-                if (sl >= 0) cs.fe_node_normal[static_cast<size_t>(sl)] += a;
-        }
-    }
+    node_area_vectors(fe, S, cs);
     Vec3& resultant = cs.fe_resultant[ci];
     NodeSlot* slots = cs.fe_slots.data() + cs.fe_first[ci];
     for (size_t j = 0; j < S.nodes.size(); ++j) {
@@ -412,7 +420,8 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
             if (seg[static_cast<size_t>(i)] >= 0 && best_hit.w[static_cast<size_t>(i)] != 0)
                 any_free = any_free || !fe.prescribed[static_cast<size_t>(seg[static_cast<size_t>(i)])];
         Spring spring;
-        const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_normal, v_node - v_master, S.area[j],
+        const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_normal, v_node - v_master,
+                                  std::abs(best_normal.dot(cs.fe_node_normal[j])),
                                   m_eff, dt_e, dt, any_free, spring);
         if (spring.k + spring.c > 0) {
             if (!fe.prescribed[static_cast<size_t>(node)]) node_spring_add(cs, node, m_eff, dt_e, spring.k, spring.c);
@@ -551,7 +560,7 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
         }
         for (const std::int32_t sg : S.edge_segments[k]) dt_e = std::min(dt_e, segment_step(model, fe, S, static_cast<size_t>(sg)));
         for (const std::int32_t sg : M.edge_segments[e]) dt_e = std::min(dt_e, segment_step(model, fe, M, static_cast<size_t>(sg)));
-        const double area = (1 - s) * S.area[slot_of(S, a)] + s * S.area[slot_of(S, b)];
+        const double area = std::abs(best_m.dot((1 - s) * cs.fe_node_normal[slot_of(S, a)] + s * cs.fe_node_normal[slot_of(S, b)]));
         Spring spring;
         const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_m, v_rel, area, m_eff, dt_e, dt, any_free, spring);
         if (spring.k + spring.c > 0)
@@ -657,13 +666,13 @@ void init_fe_contacts(const Model& model, ContactState& cs) {
         const Contact& C = model.contacts[c];
         int n = 0;
         const size_t nodes = C.fe_slave >= 0 ? model.fe_surfaces[static_cast<size_t>(C.fe_slave)].nodes.size() : 0;
+        surface_max = std::max(surface_max, nodes);
         if (C.kind == ContactKind::MbFe) {
             n = static_cast<int>(C.pairs.size() * nodes);
             nodes_max += C.pairs.size() * nodes;
         } else if (C.kind == ContactKind::FeFe) {
             n = static_cast<int>(nodes);
             nodes_max += 5 * nodes;   // the node and its segment's four
-            surface_max = std::max(surface_max, nodes);
         }
         cs.fe_first[c + 1] = cs.fe_first[c] + n;
     }
@@ -749,6 +758,7 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
             continue;
         }
         const size_t nn = S.nodes.size();
+        node_area_vectors(fe, S, cs);
         for (size_t k = 0; k < C.pairs.size(); ++k) {
             const ContactPair& pair = C.pairs[k];
             const Placed M = place_at(model, &path, nullptr, model.surfaces[static_cast<size_t>(pair.master)], s);
@@ -766,7 +776,8 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
                 const bool free = !fe.prescribed[n];
                 Spring spring;
                 const double mass = model.fe.mass[n], dt_e = node_element_step(model, fe, S, j);
-                const Vec3 F = node_force(model, C, pair.characteristic, slot, delta, h.normal, v_rel, S.area[j], mass, dt_e,
+                const Vec3 F = node_force(model, C, pair.characteristic, slot, delta, h.normal, v_rel,
+                                          std::abs(h.normal.dot(cs.fe_node_normal[j])), mass, dt_e,
                                           dt, free, spring);
                 if (free && spring.k + spring.c > 0) node_spring_add(cs, node, mass, dt_e, spring.k, spring.c);
                 if (F.isZero(0)) continue;

@@ -5,7 +5,8 @@
 //             shell's half thickness around it) or below the plane, minus the INITIAL_TYPE
 //             REMOVE offset;
 //   normal    F_n = max(0, char(delta) + damping (DAMP_COEF_char + DAMP_COEF) d delta/dt):
-//             the characteristic per node (FORCE), or times the node's area (STRESS), or
+//             the characteristic per node (FORCE), or times the node's area the push presses
+//             on (STRESS: |n . A_j|, its faces' current area vectors' shares), or
 //             without one k_node delta (FeSurface::stiffness, the material's penalty);
 //   friction  regularised Coulomb, as CONTACT.MB_MB (contact.hpp);
 //   the node gets F in f_ext, the body -F at the node's place.

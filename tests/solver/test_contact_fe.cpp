@@ -967,3 +967,56 @@ TEST(ContactFeFe, EdgeToEdgeWithoutSolidEdgesIsWarned) {
     });
     EXPECT_TRUE(warned);
 }
+
+// The pre-stressed start with contact: a foam column (0.1 m tall, 2 x 2 x 8 hexahedra, NU 0, so
+// one-dimensional) standing on a floor (CONTACT.MB_FE, a linear STRESS k_s) under gravity
+// settles onto the floor before TIME_START. Closed form of the column under its own weight on
+// the contact springs: the bottom carries rho g H, the springs give rho g H / k_s, the column
+// shortens by rho g H^2 / (2 E); a linear element's nodal displacements are exact for that
+// (the body force lumped as the consistent one), so the top sinks by their sum within what the
+// settling leaves of its motion (e^-10 of the first sag: 1e-4; tolerance 1e-3). The floor then
+// carries the column's weight (1e-3), and the run starts at rest: no node moves faster than
+// 1 mm/s over the first 20 ms (falling unsettled for that long: 0.2 m/s).
+// Without contact during the settling the column falls through the floor's place for 50 ms.
+TEST(ContactMbFe, ColumnSettlesOntoItsFloorBeforeTheStart) {
+    const double H = 0.1, a = 0.02, rho = 100, E = 1e6, k_s = 1e7, g = 9.81, h = 1e-4;
+    const fe::BoxMesh mesh = fe::box_mesh(2, 2, 8, {a, a, H}, {-a / 2, -a / 2, 0});
+    std::ostringstream o;
+    o.precision(17);
+    // half the critical damping of a bottom node on its spring, per area (as the plate tests)
+    const double node_mass_per_area = rho * H / 8 / 2, damping = 0.5 * 2 * std::sqrt(k_s * node_mass_per_area);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"0.02\" TIME_STEP=\"" << h << "\" INT_MTH=\"EULER\"/>\n"
+      << occ::solver::testing::constant("gz", -g)
+      << occ::solver::testing::function("floor_stress", "0 0\n1 " + std::to_string(k_s) + "\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"Floor_chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"floor_stress\" DAMP_COEF=\"" << damping << "\"/>\n"
+      << "  <SYSTEM.REF_SPACE NAME=\"Ground\">\n"
+      << "    <SURFACE.PLANE NAME=\"Floor\" POINT_1=\"-1 -1 0\" POINT_2=\"1 -1 0\" POINT_3=\"-1 1 0\" CHAR=\"Floor_chr\"/>\n"
+      << "  </SYSTEM.REF_SPACE>\n  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"Column_fem\">\n"
+      << occ_test::box_tables(mesh)
+      << "      <MATERIAL.ISOLIN NAME=\"Foam\" DENSITY=\"" << rho << "\" E=\"" << E << "\" NU=\"0\"/>\n"
+      << "      <PROPERTY.SOLID8 NAME=\"Prp\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"Column_prt\" MATERIAL=\"Foam\" PROPERTY=\"Prp\"/>\n"
+      << "      <GROUP_FE NAME=\"Column_grp\" PART_LIST=\"Column_prt\"/>\n"
+      << "    </FE_MODEL>\n    <INITIAL.FE_MODEL FE_MODEL=\"Column_fem\" SETTLE_TIME=\"0.05\"/>\n  </SYSTEM.MODEL>\n"
+      << "  <LOAD.SYSTEM_ACC AZ_FUNC=\"gz\" SYSTEM_LIST=\"S\"/>\n"
+      << "  <CONTACT.MB_FE NAME=\"Stand\" MASTER_SURFACE=\"/Ground/Floor\" SLAVE_SURFACE=\"/S/Column_fem/Column_grp\"/>\n";
+    occ_test::HybridRun r(model_of(o.str(), "settled_column"));
+    ASSERT_GT(occ::solver::settle(r.model, r.mb, r.fe, r.c, &r.cs), 0);
+    const int top = mesh.node(1, 1, 8);
+    const double sink = -r.fe.x[3 * static_cast<size_t>(top) + 2] + H;
+    const double expect = rho * g * H / k_s + rho * g * H * H / (2 * E);
+    const double weight = rho * a * a * H * g;
+    const double e_sink = std::abs(sink - expect) / expect, e_weight = std::abs(r.cs.fe_resultant[0].z() - weight) / weight;
+    EXPECT_LT(e_sink, 1e-3) << "the top sank " << sink << " m; closed form " << expect << " m";
+    EXPECT_LT(e_weight, 1e-3) << "the floor carries " << r.cs.fe_resultant[0].z() << " N of " << weight << " N";
+    double fastest = 0;
+    for (int i = 0; i < 200 && !r.fe.failed; ++i) {
+        r.step();
+        for (size_t q = 0; q < r.fe.v.size(); ++q) fastest = std::max(fastest, std::abs(r.fe.v[q]));
+    }
+    EXPECT_LT(fastest, 1e-3) << "the settled column moved at " << fastest << " m/s";
+    const std::string t = occ_test::current_test();
+    occ_test::record(t, "settled sink of the top vs closed form", e_sink, 1e-3, "relative");
+    occ_test::record(t, "floor's force after settling vs the weight", e_weight, 1e-3, "relative");
+    occ_test::record(t, "fastest node over 20 ms after the start (m/s)", fastest, 1e-3, "m/s");
+}
