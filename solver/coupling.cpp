@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <sstream>
 #include <utility>
 #include "solver/contact/contact_fe.hpp"
 #include "solver/mb/multibody.hpp"
@@ -107,6 +108,40 @@ double stable_step(const fe::FeState& fe, const contact::ContactState* contacts,
 
 }  // namespace
 
+std::string coupling_summary(const Model& model) {
+    if (model.fe.empty()) return "";
+    mb::MbState mb;
+    mb::init(model, mb);
+    mb::RestraintState rs;
+    mb::init_restraints(model, mb, rs);
+    contact::ContactState cs;
+    contact::init_contacts(model, mb, rs, cs);
+    fe::FeState fe;
+    fe::init(model.fe, model.functions, fe);
+    fe.time = model.control.time_start;
+    Coupling c;
+    init_coupling(model, mb, fe, c, model.control.time_step, &cs);
+    std::ostringstream o;
+    o.precision(4);
+    o << "\nFE cycles per multibody step of " << model.control.time_step << " s, as the run starts (contact springs included):\n";
+    for (const std::vector<int>& group : c.groups) {
+        int most = 1;
+        for (const int m : group) most = std::max(most, c.model_cycles[static_cast<std::size_t>(m)]);
+        o << "  " << (group.size() > 1 ? "FE models" : "FE model");
+        for (std::size_t i = 0; i < group.size(); ++i)
+            o << (i == 0 ? " " : i + 1 == group.size() ? " and " : ", ") << model.fe.models[static_cast<std::size_t>(group[i])].name;
+        o << ": " << most << (group.size() > 1 ? " (one step: CONTACT.FE_FE joins them)" : "") << ";";
+        for (const int m : group) {
+            const auto i = static_cast<std::size_t>(m);
+            const double contact = contact::fe_contact_step(cs, m);
+            o << " " << model.fe.models[i].name << " elements " << fe.ranges[i].dt_stable << " s";
+            if (std::isfinite(contact)) o << ", contacts " << contact << " s";
+        }
+        o << "\n";
+    }
+    return o.str();
+}
+
 void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h,
                    contact::ContactState* contacts) {
     const fe::FeModel& F = model.fe;
@@ -136,7 +171,7 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
     c.cycles = 1;
     c.fe_step = std::numeric_limits<double>::infinity();
     if (contacts) contact::init_fe_contact_steps(model, fe, *contacts);
-    c.groups = contact::fe_contact_groups(model, static_cast<int>(models));
+    c.groups = fe_step_groups(model);
     for (std::size_t m = 0; m < models; ++m) {
         const double rf = F.models.empty() ? 1.0 : F.models[m].reduction_factor;
         const int given = F.models.empty() ? 0 : F.models[m].cycles;

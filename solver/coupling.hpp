@@ -48,7 +48,7 @@ struct Coupling {
     // the chord to x_body(t+h).
     std::vector<Mat3> body_rot_prev;
     std::vector<Vec3> body_pos_prev;    // per body: its origin at the start of the coming step (CONTACT.MB_FE)
-    // The FE models that CONTACT.FE_FE joins run one step (contact::fe_contact_groups): each
+    // The FE models that CONTACT.FE_FE joins run one step (fe_step_groups, model.hpp): each
     // group the most cycles of its members.
     std::vector<std::vector<int>> groups;
 };
@@ -72,6 +72,12 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
 // settling is not the run's: it is reset with the other counters.
 long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c,
             contact::ContactState* contacts = nullptr);
+
+// `occusim check`: the FE cycles per multibody step the run starts with, per FE model (or per
+// group of models that CONTACT.FE_FE joins, which share one step), with the bounds that set
+// them: the elements' stable step and the contact springs' (contact_fe.hpp). Builds the initial
+// state as the run does. Empty for a model without FE.
+std::string coupling_summary(const Model& model);
 
 // 1. Adds the averaged reactions of the last cycles to the bodies (after mb::clear_loads).
 void apply_support_loads(const Model& model, mb::MbState& mb, Coupling& c);

@@ -711,32 +711,6 @@ void init_fe_contacts(const Model& model, ContactState& cs) {
     cs.fe_work = cs.fe_work_free = 0;
 }
 
-std::vector<std::vector<int>> fe_contact_groups(const Model& model, int fe_models) {
-    std::vector<int> root(static_cast<size_t>(std::max(fe_models, 0)));
-    for (size_t i = 0; i < root.size(); ++i) root[i] = static_cast<int>(i);
-    auto find = [&](int a) {
-        while (root[static_cast<size_t>(a)] != a) a = root[static_cast<size_t>(a)] = root[static_cast<size_t>(root[static_cast<size_t>(a)])];
-        return a;
-    };
-    for (const Contact& C : model.contacts) {
-        if (C.kind != ContactKind::FeFe) continue;
-        const int a = find(model.fe_surfaces[static_cast<size_t>(C.fe_master)].fe_model);
-        const int b = find(model.fe_surfaces[static_cast<size_t>(C.fe_slave)].fe_model);
-        root[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
-    }
-    std::vector<std::vector<int>> groups;
-    std::vector<int> index(root.size(), -1);
-    for (int m = 0; m < fe_models; ++m) {
-        const int r = find(m);
-        if (index[static_cast<size_t>(r)] < 0) {
-            index[static_cast<size_t>(r)] = static_cast<int>(groups.size());
-            groups.emplace_back();
-        }
-        groups[static_cast<size_t>(index[static_cast<size_t>(r)])].push_back(m);
-    }
-    return groups;
-}
-
 void fe_contact_forces(const Model& model, const BodyPath& path, double s, double dt, fe::FeState& fe,
                        ContactState& cs, std::span<const int> models) {
     cs.fe_forced_node.clear();

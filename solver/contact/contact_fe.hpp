@@ -72,10 +72,6 @@ double fe_contact_step(const ContactState& cs, int m);
 void fe_contact_forces(const Model& model, const BodyPath& path, double s, double dt, fe::FeState& fe,
                        ContactState& cs, std::span<const int> models);
 
-// The FE models that FE_FE contacts join (each group sorted, the groups by their first model;
-// a model in no FE_FE contact is a group of its own): they must share one step.
-std::vector<std::vector<int>> fe_contact_groups(const Model& model, int fe_models);
-
 // After fe::step of that cycle: the work of its contact forces with the nodes' new velocities.
 void fe_contact_work(const fe::FeState& fe, ContactState& cs, double dt);
 

@@ -58,4 +58,31 @@ double Model::total_mass() const {
     return m;
 }
 
+std::vector<std::vector<int>> fe_step_groups(const Model& model) {
+    const int fe_models = static_cast<int>(model.fe.models.size());
+    std::vector<int> root(static_cast<size_t>(std::max(fe_models, 0)));
+    for (size_t i = 0; i < root.size(); ++i) root[i] = static_cast<int>(i);
+    auto find = [&](int a) {
+        while (root[static_cast<size_t>(a)] != a) a = root[static_cast<size_t>(a)] = root[static_cast<size_t>(root[static_cast<size_t>(a)])];
+        return a;
+    };
+    for (const Contact& C : model.contacts) {
+        if (C.kind != ContactKind::FeFe) continue;
+        const int a = find(model.fe_surfaces[static_cast<size_t>(C.fe_master)].fe_model);
+        const int b = find(model.fe_surfaces[static_cast<size_t>(C.fe_slave)].fe_model);
+        root[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
+    }
+    std::vector<std::vector<int>> groups;
+    std::vector<int> index(root.size(), -1);
+    for (int m = 0; m < fe_models; ++m) {
+        const int r = find(m);
+        if (index[static_cast<size_t>(r)] < 0) {
+            index[static_cast<size_t>(r)] = static_cast<int>(groups.size());
+            groups.emplace_back();
+        }
+        groups[static_cast<size_t>(index[static_cast<size_t>(r)])].push_back(m);
+    }
+    return groups;
+}
+
 }  // namespace occ::solver

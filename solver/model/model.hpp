@@ -347,4 +347,8 @@ struct Model {
     double total_mass() const;
 };
 
+// The FE models that CONTACT.FE_FE contacts join, which must share one step (each group sorted,
+// the groups by their first model; a model in no FE_FE contact is a group of its own).
+std::vector<std::vector<int>> fe_step_groups(const Model& model);
+
 }  // namespace occ::solver

@@ -78,11 +78,12 @@ void fe_summary(const Model& m, std::ostringstream& o) {
         if (added[p] > 0)
             o << "  mass scaling (MIN_STEP): " << leaf(F.parts[p].name) << " +" << f("%.4g", added[p]) << " kg ("
               << f("%.3g", 100 * added[p] / mass[p]) << " % of its mass)\n";
-    // Each FE model its own cycles per multibody step (solver/coupling.cpp init_coupling): its
-    // stable step x its REDUCTION_FACTOR, at least its NR_OF_CYCLES.
+    // Each FE model its own cycles per multibody step by its elements: its stable step x its
+    // REDUCTION_FACTOR, at least its NR_OF_CYCLES (what the run takes, contacts included, is
+    // coupling_summary's, solver/coupling.hpp).
     for (std::size_t mi = 0; mi < F.models.size(); ++mi) {
         const fe::FeModelInfo& info = F.models[mi];
-        o << "  FE model " << leaf(info.name) << ": ";
+        o << "  FE model " << leaf(info.name) << ", by its elements: ";
         if (!std::isfinite(model_dt[mi])) {
             o << "nothing deformable, 1 cycle per step\n";
             continue;
@@ -94,6 +95,7 @@ void fe_summary(const Model& m, std::ostringstream& o) {
           << cycles << " FE cycles per step"
           << (info.cycles > 0 ? " (NR_OF_CYCLES " + std::to_string(info.cycles) + ")" : std::string()) << "\n";
     }
+
     if (std::isfinite(dt_min)) {
         o << "  ten critical elements per part (element id: stable step [s])\n";
         for (std::size_t p = 0; p < F.parts.size(); ++p) {

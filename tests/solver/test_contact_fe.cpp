@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "solver/contact/contact_fe.hpp"
+#include "solver/coupling.hpp"
 #include "solver/hybrid_run.hpp"
 #include "support/verification.hpp"
 #include "test_deck_util.hpp"
@@ -560,6 +561,12 @@ TEST(ContactFeFe, FeModelsInContactShareOneStep) {
     const double err_e = std::abs(e.kinetic + e.internal + e.hourglass - E0) / E0;
     EXPECT_NE(r.c.model_cycles[0], r.c.model_cycles[1]) << "alone, the two models would take different cycles";
     EXPECT_EQ(r.c.model_cycles_now[0], std::max(r.c.model_cycles[0], r.c.model_cycles[1])) << "joined, the most of them";
+    // `occusim check` says so: the two models' own cycles, then the step they share
+    const std::string summary = coupling_summary(r.model);
+    EXPECT_NE(summary.find("FE models /S/Bars and /S/Bars_b: " + std::to_string(std::max(r.c.model_cycles[0], r.c.model_cycles[1])) +
+                           " (one step: CONTACT.FE_FE joins them)"),
+              std::string::npos)
+        << summary;
     EXPECT_LT(worst_p, 1e-12);
     EXPECT_LT(err_e, 0.02);
     const std::string t = occ_test::current_test();
