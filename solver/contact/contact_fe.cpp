@@ -412,23 +412,27 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
                 const double mi = model.fe.mass[static_cast<size_t>(seg[static_cast<size_t>(i)])];
                 if (mi > 0) m_eff = m_eff > 0 ? std::min(m_eff, mi) : mi;
             }
-        const double dt_e = std::min(node_element_step(model, fe, S, j), segment_step(model, fe, M, static_cast<size_t>(best)));
         // the step bound and the friction cap where either side integrates: the slave node, or the
         // segment's free nodes (each under at most the whole spring: w_i <= 1)
-        bool any_free = !fe.prescribed[static_cast<size_t>(node)];
+        bool master_free = false;
         for (int i = 0; i < 4; ++i)
             if (seg[static_cast<size_t>(i)] >= 0 && best_hit.w[static_cast<size_t>(i)] != 0)
-                any_free = any_free || !fe.prescribed[static_cast<size_t>(seg[static_cast<size_t>(i)])];
+                master_free = master_free || !fe.prescribed[static_cast<size_t>(seg[static_cast<size_t>(i)])];
+        const bool any_free = master_free || !fe.prescribed[static_cast<size_t>(node)];
+        // each side's own element step bounds its own nodes; the penalty takes the stiffer side
+        // that deforms (a prescribed or rigid master has no stiffness of its own to lend)
+        const double dt_slave = node_element_step(model, fe, S, j), dt_seg = segment_step(model, fe, M, static_cast<size_t>(best));
+        const double dt_e = master_free ? std::min(dt_slave, dt_seg) : dt_slave;
         Spring spring;
         const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_normal, v_node - v_master,
                                   std::abs(best_normal.dot(cs.fe_node_normal[j])),
                                   m_eff, dt_e, dt, any_free, spring);
         if (spring.k + spring.c > 0) {
-            if (!fe.prescribed[static_cast<size_t>(node)]) node_spring_add(cs, node, m_eff, dt_e, spring.k, spring.c);
+            if (!fe.prescribed[static_cast<size_t>(node)]) node_spring_add(cs, node, m_eff, dt_slave, spring.k, spring.c);
             for (int i = 0; i < 4; ++i) {
                 const std::int32_t mn = seg[static_cast<size_t>(i)];
                 const double w = mn >= 0 ? best_hit.w[static_cast<size_t>(i)] : 0;
-                if (w > 0 && !fe.prescribed[static_cast<size_t>(mn)]) node_spring_add(cs, mn, m_eff, dt_e, w * spring.k, w * spring.c);
+                if (w > 0 && !fe.prescribed[static_cast<size_t>(mn)]) node_spring_add(cs, mn, m_eff, dt_seg, w * spring.k, w * spring.c);
             }
         }
         if (F.isZero(0)) continue;
@@ -549,24 +553,29 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
         const double s = best_hit.s, t = best_hit.t;
         const double w[4] = {1 - s, s, -(1 - t), -t};   // the force's shares (the master's opposite)
         Vec3 v_rel = Vec3::Zero();
-        double m_eff = 0, dt_e = std::numeric_limits<double>::infinity();
-        bool any_free = false;
+        double m_eff = 0;
+        bool free_side[2] = {false, false};   // slave, master
         for (int i = 0; i < 4; ++i) {
             const auto n = static_cast<size_t>(nodes[i]);
             v_rel += w[i] * node_v(fe, nodes[i]);
             const double mi = model.fe.mass[n];
             if (mi > 0) m_eff = m_eff > 0 ? std::min(m_eff, mi) : mi;
-            any_free = any_free || !fe.prescribed[n];
+            free_side[i / 2] = free_side[i / 2] || !fe.prescribed[n];
         }
-        for (const std::int32_t sg : S.edge_segments[k]) dt_e = std::min(dt_e, segment_step(model, fe, S, static_cast<size_t>(sg)));
-        for (const std::int32_t sg : M.edge_segments[e]) dt_e = std::min(dt_e, segment_step(model, fe, M, static_cast<size_t>(sg)));
+        const bool any_free = free_side[0] || free_side[1];
+        // each edge's own faces bound its own nodes; the penalty takes the stiffer side that moves
+        double dt_side[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+        for (const std::int32_t sg : S.edge_segments[k]) dt_side[0] = std::min(dt_side[0], segment_step(model, fe, S, static_cast<size_t>(sg)));
+        for (const std::int32_t sg : M.edge_segments[e]) dt_side[1] = std::min(dt_side[1], segment_step(model, fe, M, static_cast<size_t>(sg)));
+        const double dt_e = std::min(free_side[0] ? dt_side[0] : std::numeric_limits<double>::infinity(),
+                                     free_side[1] ? dt_side[1] : std::numeric_limits<double>::infinity());
         const double area = std::abs(best_m.dot((1 - s) * cs.fe_node_normal[slot_of(S, a)] + s * cs.fe_node_normal[slot_of(S, b)]));
         Spring spring;
         const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_m, v_rel, area, m_eff, dt_e, dt, any_free, spring);
         if (spring.k + spring.c > 0)
             for (int i = 0; i < 4; ++i)
                 if (!fe.prescribed[static_cast<size_t>(nodes[i])])
-                    node_spring_add(cs, nodes[i], m_eff, dt_e, std::abs(w[i]) * spring.k, std::abs(w[i]) * spring.c);
+                    node_spring_add(cs, nodes[i], m_eff, dt_side[i / 2], std::abs(w[i]) * spring.k, std::abs(w[i]) * spring.c);
         if (F.isZero(0)) continue;
         for (int i = 0; i < 4; ++i) push_force(fe, cs, nodes[i], w[i] * F);
         resultant += F;
@@ -585,14 +594,21 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
         const Contact& C = model.contacts[ci];
         if (C.kind == ContactKind::MbMb) continue;
         const FeSurface& S = model.fe_surfaces[static_cast<size_t>(C.fe_slave)];
-        // FE_FE: the master's lightest node and shortest step join each slave node's (the force
-        // uses the smaller of the two sides')
+        // FE_FE: the master's lightest free node joins each slave node's mass, and the shortest
+        // step of the master's segments that move its penalty (the force uses the smaller of the
+        // two sides'); the slave node's own oscillation is bounded by its own elements' step
         double m_master = std::numeric_limits<double>::infinity(), dt_master = m_master;
         if (C.kind == ContactKind::FeFe) {
             const FeSurface& M = model.fe_surfaces[static_cast<size_t>(C.fe_master)];
             for (const std::int32_t n : M.nodes)
-                if (model.fe.mass[static_cast<size_t>(n)] > 0) m_master = std::min(m_master, model.fe.mass[static_cast<size_t>(n)]);
-            for (size_t si = 0; si < M.segments.size(); ++si) dt_master = std::min(dt_master, segment_step(model, fe, M, si));
+                if (model.fe.mass[static_cast<size_t>(n)] > 0 && !fe.prescribed[static_cast<size_t>(n)])
+                    m_master = std::min(m_master, model.fe.mass[static_cast<size_t>(n)]);
+            for (size_t si = 0; si < M.segments.size(); ++si) {
+                bool free = false;
+                for (const std::int32_t n : M.segments[si])
+                    if (n >= 0) free = free || !fe.prescribed[static_cast<size_t>(n)];
+                if (free) dt_master = std::min(dt_master, segment_step(model, fe, M, si));
+            }
             // The search, built once here (the time loop allocates nothing). Its capture depth
             // takes the contact's thickness too: a node is seen before it reaches the shells'
             // faces, else a thick shell would be met already penetrated and passed through.
@@ -638,11 +654,11 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
         for (const ContactPair& pair : pairs)
             for (size_t j = 0; j < S.nodes.size(); ++j) {
                 const auto n = static_cast<size_t>(S.nodes[j]);
-                const double m = std::min(model.fe.mass[n], m_master), dt_e = std::min(node_element_step(model, fe, S, j), dt_master);
-                if (fe.prescribed[n] || !(m > 0) || !std::isfinite(dt_e)) continue;   // it does not integrate
+                const double m = std::min(model.fe.mass[n], m_master), dt_own = node_element_step(model, fe, S, j);
+                if (fe.prescribed[n] || !(m > 0) || !std::isfinite(dt_own)) continue;   // it does not integrate
                 double k, c;
-                node_spring(model, C, pair.characteristic, S.area[j], m, dt_e, 0.0, k, c);
-                bound = std::min(bound, node_step(m, dt_e, k, c));
+                node_spring(model, C, pair.characteristic, S.area[j], m, std::min(dt_own, dt_master), 0.0, k, c);
+                bound = std::min(bound, node_step(m, dt_own, k, c));
             }
     }
 }

@@ -54,6 +54,33 @@ inline std::string box_tables(const occ::solver::fe::BoxMesh& mesh, const std::v
     return o.str();
 }
 
+// The node and HEXA8 tables of several box meshes in one FE model: their nodes numbered one
+// after the other, mesh i's elements in PART i + 1.
+inline std::string boxes_tables(const std::vector<occ::solver::fe::BoxMesh>& meshes) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
+    int first = 0;
+    for (const auto& mesh : meshes) {
+        for (int i = 0; i < mesh.node_count(); ++i)
+            o << "      " << first + i + 1 << " " << mesh.x[3 * i] << " " << mesh.x[3 * i + 1] << " " << mesh.x[3 * i + 2] << "\n";
+        first += mesh.node_count();
+    }
+    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
+    first = 0;
+    std::size_t id = 0;
+    for (std::size_t m = 0; m < meshes.size(); ++m) {
+        for (std::size_t e = 0; e < meshes[m].hexa.size() / 8; ++e) {
+            o << "      " << ++id << " " << m + 1;
+            for (int k = 0; k < 8; ++k) o << " " << meshes[m].hexa[8 * e + k] + 1 + first;
+            o << "\n";
+        }
+        first += meshes[m].node_count();
+    }
+    o << "      ]]></TABLE>\n";
+    return o.str();
+}
+
 struct HybridRun {
     occ::solver::Model model;
     occ::solver::mb::MbState mb;

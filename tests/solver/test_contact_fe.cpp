@@ -746,47 +746,60 @@ TEST(ContactFeFe, MismatchedMeshesExchangeAngularMomentumExactly) {
 // passed through). Bound: the cube's lowest node stays above T / 2 less 0.5 mm (a tenth of an
 // element; the contact's stiffness 1e10 Pa/m gives about 0.01 mm at the cube's deceleration),
 // and the cube leaves upwards.
+namespace {
+
+// A rubber cube (four 5 mm elements across, 8 g) 1 mm above the face of a fixed steel sheet of
+// 6 x 6 shells (5 mm) of thickness T, mid-surface z = 0, the cube's group the slave; a linear
+// STRESS k_s with DAMP_COEF.
+std::string cube_on_sheet_deck(double T, double k_s, double damping) {
+    const fe::BoxMesh cube = fe::box_mesh(4, 4, 4, {0.02, 0.02, 0.02}, {0.005, 0.005, T / 2 + 0.001});
+    const int nc = cube.node_count(), ns = 7 * 7;
+    std::ostringstream o;
+    o.precision(17);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"0.004\" TIME_STEP=\"2e-6\" INT_MTH=\"EULER\"/>\n"
+      << occ::solver::testing::function("contact_stress", "0 0\n1 " + std::to_string(k_s) + "\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"contact_stress\" DAMP_COEF=\"" << damping << "\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n    <BODY.RIGID NAME=\"Ground\" MASS=\"1\" INERTIA=\"1 1 1 0 0 0\"/>\n"
+      << "    <JOINT.BRAC NAME=\"Fix\"><CRDSYS_OBJECT_2.MB BODY=\"Ground\"/></JOINT.BRAC>\n    <FE_MODEL NAME=\"F\">\n"
+      << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
+    for (int i = 0; i < nc; ++i) o << "      " << i + 1 << " " << cube.x[3 * i] << " " << cube.x[3 * i + 1] << " " << cube.x[3 * i + 2] << "\n";
+    for (int j = 0; j < 7; ++j)
+        for (int i = 0; i < 7; ++i) o << "      " << nc + i + 7 * j + 1 << " " << 0.005 * i << " " << 0.005 * j << " 0\n";
+    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
+    for (size_t k = 0; k < cube.hexa.size() / 8; ++k) {
+        o << "      " << k + 1 << " 1";
+        for (int q = 0; q < 8; ++q) o << " " << cube.hexa[8 * k + q] + 1;
+        o << "\n";
+    }
+    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.QUAD4\"><![CDATA[\n      | ID PART N1 N2 N3 N4 |\n";
+    int e = 100;
+    std::string sheet_nodes;
+    for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 6; ++i) {
+            const int a = nc + i + 7 * j + 1;
+            o << "      " << ++e << " 2 " << a << " " << a + 1 << " " << a + 8 << " " << a + 7 << "\n";
+        }
+    for (int k = 0; k < ns; ++k) sheet_nodes += (k ? " " : "") + std::to_string(nc + k + 1);
+    o << "      ]]></TABLE>\n      <MATERIAL.ISOLIN NAME=\"Rubber\" DENSITY=\"1000\" E=\"1e6\" NU=\"0.3\"/>\n"
+      << "      <MATERIAL.ISOLIN NAME=\"Steel\" DENSITY=\"7800\" E=\"2.1e11\" NU=\"0.3\"/>\n"
+      << "      <PROPERTY.SOLID8 NAME=\"Solid\"/>\n      <PROPERTY.SHELL4 NAME=\"Sheet\" THICK=\"" << T << "\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"Cube\" MATERIAL=\"Rubber\" PROPERTY=\"Solid\"/>\n"
+      << "      <PART ID=\"2\" NAME=\"Plate\" MATERIAL=\"Steel\" PROPERTY=\"Sheet\"/>\n"
+      << "      <GROUP_FE NAME=\"Cube_grp\" PART_LIST=\"Cube\"/>\n      <GROUP_FE NAME=\"Plate_grp\" PART_LIST=\"Plate\"/>\n"
+      << "      <SUPPORT NAME=\"Fix_sup\" BODY=\"Ground\" NODE_LIST=\"" << sheet_nodes << "\"/>\n"
+      << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.FE_FE NAME=\"Drop\" MASTER_SURFACE=\"/S/F/Plate_grp\" SLAVE_SURFACE=\"/S/F/Cube_grp\">"
+      << "<CONTACT_FORCE.CHAR CHAR=\"chr\"/></CONTACT.FE_FE>\n";
+    return o.str();
+}
+
+}  // namespace
+
 TEST(ContactFeFe, ShellThicknessHoldsASolidAtItsFace) {
     for (const double T : {0.002, 0.006, 0.01}) {
-        const fe::BoxMesh cube = fe::box_mesh(4, 4, 4, {0.02, 0.02, 0.02}, {0.005, 0.005, T / 2 + 0.001});
-        const int nc = cube.node_count(), ns = 7 * 7;
-        std::ostringstream o;
-        o.precision(17);
-        o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"0.004\" TIME_STEP=\"2e-6\" INT_MTH=\"EULER\"/>\n"
-          << occ::solver::testing::function("contact_stress", "0 0\n1 1e10\n")
-          << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"contact_stress\" DAMP_COEF=\"1e5\"/>\n"
-          << "  <SYSTEM.MODEL NAME=\"S\">\n    <BODY.RIGID NAME=\"Ground\" MASS=\"1\" INERTIA=\"1 1 1 0 0 0\"/>\n"
-          << "    <JOINT.BRAC NAME=\"Fix\"><CRDSYS_OBJECT_2.MB BODY=\"Ground\"/></JOINT.BRAC>\n    <FE_MODEL NAME=\"F\">\n"
-          << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
-        for (int i = 0; i < nc; ++i) o << "      " << i + 1 << " " << cube.x[3 * i] << " " << cube.x[3 * i + 1] << " " << cube.x[3 * i + 2] << "\n";
-        for (int j = 0; j < 7; ++j)
-            for (int i = 0; i < 7; ++i) o << "      " << nc + i + 7 * j + 1 << " " << 0.005 * i << " " << 0.005 * j << " 0\n";
-        o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
-        for (size_t k = 0; k < cube.hexa.size() / 8; ++k) {
-            o << "      " << k + 1 << " 1";
-            for (int q = 0; q < 8; ++q) o << " " << cube.hexa[8 * k + q] + 1;
-            o << "\n";
-        }
-        o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.QUAD4\"><![CDATA[\n      | ID PART N1 N2 N3 N4 |\n";
-        int e = 100;
-        std::string sheet_nodes;
-        for (int j = 0; j < 6; ++j)
-            for (int i = 0; i < 6; ++i) {
-                const int a = nc + i + 7 * j + 1;
-                o << "      " << ++e << " 2 " << a << " " << a + 1 << " " << a + 8 << " " << a + 7 << "\n";
-            }
-        for (int k = 0; k < ns; ++k) sheet_nodes += (k ? " " : "") + std::to_string(nc + k + 1);
-        o << "      ]]></TABLE>\n      <MATERIAL.ISOLIN NAME=\"Rubber\" DENSITY=\"1000\" E=\"1e6\" NU=\"0.3\"/>\n"
-          << "      <MATERIAL.ISOLIN NAME=\"Steel\" DENSITY=\"7800\" E=\"2.1e11\" NU=\"0.3\"/>\n"
-          << "      <PROPERTY.SOLID8 NAME=\"Solid\"/>\n      <PROPERTY.SHELL4 NAME=\"Sheet\" THICK=\"" << T << "\"/>\n"
-          << "      <PART ID=\"1\" NAME=\"Cube\" MATERIAL=\"Rubber\" PROPERTY=\"Solid\"/>\n"
-          << "      <PART ID=\"2\" NAME=\"Plate\" MATERIAL=\"Steel\" PROPERTY=\"Sheet\"/>\n"
-          << "      <GROUP_FE NAME=\"Cube_grp\" PART_LIST=\"Cube\"/>\n      <GROUP_FE NAME=\"Plate_grp\" PART_LIST=\"Plate\"/>\n"
-          << "      <SUPPORT NAME=\"Fix_sup\" BODY=\"Ground\" NODE_LIST=\"" << sheet_nodes << "\"/>\n"
-          << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
-          << "  <CONTACT.FE_FE NAME=\"Drop\" MASTER_SURFACE=\"/S/F/Plate_grp\" SLAVE_SURFACE=\"/S/F/Cube_grp\">"
-          << "<CONTACT_FORCE.CHAR CHAR=\"chr\"/></CONTACT.FE_FE>\n";
-        occ_test::HybridRun r(model_of(o.str(), "shell_thickness"));
+        const int nc = fe::box_mesh(4, 4, 4, {0.02, 0.02, 0.02}).node_count();
+        const std::string deck = cube_on_sheet_deck(T, 1e10, 1e5);
+        occ_test::HybridRun r(model_of(deck, "shell_thickness"));
         for (int i = 0; i < nc; ++i) r.fe.v[3 * static_cast<size_t>(i) + 2] = -1;
         double lowest = 1;
         for (int i = 0; i < 2000; ++i) {
@@ -850,30 +863,21 @@ namespace {
 std::string crossed_cubes_deck(int n, double gap, double k, bool edges, double t_end, double h, bool self = false) {
     const double a = 0.02, s2 = std::sqrt(0.5), lift = a * s2 + 0.5 * gap;
     const fe::BoxMesh cube = fe::box_mesh(n, n, n, {a, a, a}, {-a / 2, -a / 2, -a / 2});
-    const int nn = cube.node_count();
+    std::vector<fe::BoxMesh> cubes(2, cube);
+    for (int c = 0; c < 2; ++c)
+        for (int i = 0; i < cube.node_count(); ++i) {
+            const double x = cube.x[3 * i], y = cube.x[3 * i + 1], z = cube.x[3 * i + 2];
+            const Vec3 p = c == 0 ? Vec3(x, s2 * (y - z), s2 * (y + z) + lift)    // about x
+                                  : Vec3(s2 * (x + z), y, s2 * (z - x) - lift);   // about y
+            for (int q = 0; q < 3; ++q) cubes[static_cast<size_t>(c)].x[3 * i + q] = p[q];
+        }
     std::ostringstream o;
     o.precision(17);
     o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"" << t_end << "\" TIME_STEP=\"" << h << "\" INT_MTH=\"EULER\"/>\n"
       << occ::solver::testing::function("edge_force", "0 0\n1 " + std::to_string(k) + "\n")
       << "  <CHARACTERISTIC.CONTACT NAME=\"Edge_chr\" LOAD_FUNC=\"edge_force\"/>\n"
       << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"Cubes\">\n"
-      << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\"><![CDATA[\n      | ID X Y Z |\n";
-    for (int c = 0; c < 2; ++c)
-        for (int i = 0; i < nn; ++i) {
-            const double x = cube.x[3 * i], y = cube.x[3 * i + 1], z = cube.x[3 * i + 2];
-            const Vec3 p = c == 0 ? Vec3(x, s2 * (y - z), s2 * (y + z) + lift)    // about x
-                                  : Vec3(s2 * (x + z), y, s2 * (z - x) - lift);   // about y
-            o << "      " << c * nn + i + 1 << " " << p.x() << " " << p.y() << " " << p.z() << "\n";
-        }
-    o << "      ]]></TABLE>\n      <TABLE TYPE=\"ELEMENT.HEXA8\"><![CDATA[\n      | ID PART N1 N2 N3 N4 N5 N6 N7 N8 |\n";
-    const size_t ne = cube.hexa.size() / 8;
-    for (int c = 0; c < 2; ++c)
-        for (size_t e = 0; e < ne; ++e) {
-            o << "      " << c * ne + e + 1 << " " << c + 1;
-            for (int q = 0; q < 8; ++q) o << " " << cube.hexa[8 * e + q] + 1 + c * nn;
-            o << "\n";
-        }
-    o << "      ]]></TABLE>\n"
+      << occ_test::boxes_tables(cubes)
       << "      <MATERIAL.ISOLIN NAME=\"Rubber\" DENSITY=\"1000\" E=\"1e7\" NU=\"0.3\"/>\n"
       << "      <PROPERTY.SOLID8 NAME=\"Prp\" FULL_INT=\"ON\"/>\n"
       << "      <PART ID=\"1\" NAME=\"A_prt\" MATERIAL=\"Rubber\" PROPERTY=\"Prp\"/>\n"
@@ -1026,4 +1030,94 @@ TEST(ContactMbFe, ColumnSettlesOntoItsFloorBeforeTheStart) {
     occ_test::record(t, "settled sink of the top vs closed form", e_sink, 1e-3, "relative");
     occ_test::record(t, "floor's force after settling vs the weight", e_weight, 1e-3, "relative");
     occ_test::record(t, "fastest node over 20 ms after the start (m/s)", fastest, 1e-3, "m/s");
+}
+
+// OUTPUT_CONTACT of a CONTACT.FE_FE through the recorder (simulate, the HDF5 file): a foam block
+// (20 mm cube, 2 x 2 x 2) resting on a base block whose nodes are supported on a fixed body,
+// both in one FE model, settled under gravity by the pre-stressed start. At rest the contact
+// carries the block's weight m g, so every sample of the output's Z and RES is m g within the
+// settling's remnant (e^-10 of the first sag's force swing: 1e-4; tolerance 1e-3), X and Y are
+// 0 to round-off (1e-9 of m g), and the run's energy balance stays within 1e-6 J (nothing moves).
+TEST(ContactFeFe, OutputContactOfARestingBlockIsItsWeightInTheFile) {
+    const double a = 0.02, rho = 200, g = 9.81, k_s = 1e8;
+    const fe::BoxMesh base = fe::box_mesh(2, 2, 1, {a, a, 0.01}, {-a / 2, -a / 2, -0.01});
+    const fe::BoxMesh top = fe::box_mesh(2, 2, 2, {a, a, a}, {-a / 2, -a / 2, 0});
+    const double node_mass_per_area = rho * a / 2 / 2, damping = 0.5 * 2 * std::sqrt(k_s * node_mass_per_area);
+    std::ostringstream o;
+    o.precision(17);
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"0.01\" TIME_STEP=\"1e-4\" INT_MTH=\"EULER\"/>\n"
+      << "  <CONTROL_OUTPUT TIME_STEP=\"1e-3\"/>\n"
+      << occ::solver::testing::constant("gz", -g)
+      << occ::solver::testing::function("rest_stress", "0 0\n1 " + std::to_string(k_s) + "\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"Rest_chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"rest_stress\" DAMP_COEF=\"" << damping << "\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n"
+      << "    <BODY.RIGID NAME=\"Ground_bod\" MASS=\"1\" INERTIA=\"1e-3 1e-3 1e-3 0 0 0\"/>\n"
+      << "    <JOINT.BRAC NAME=\"Ground_jnt\"><CRDSYS_OBJECT_2.MB BODY=\"Ground_bod\"/></JOINT.BRAC>\n"
+      << "    <FE_MODEL NAME=\"Blocks_fem\">\n"
+      << occ_test::boxes_tables({base, top})
+      << "      <MATERIAL.ISOLIN NAME=\"Foam\" DENSITY=\"" << rho << "\" E=\"1e6\" NU=\"0.3\"/>\n"
+      << "      <PROPERTY.SOLID8 NAME=\"Prp\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"Base_prt\" MATERIAL=\"Foam\" PROPERTY=\"Prp\"/>\n"
+      << "      <PART ID=\"2\" NAME=\"Top_prt\" MATERIAL=\"Foam\" PROPERTY=\"Prp\"/>\n"
+      << "      <GROUP_FE NAME=\"Base_grp\" PART_LIST=\"Base_prt\"/>\n      <GROUP_FE NAME=\"Top_grp\" PART_LIST=\"Top_prt\"/>\n"
+      << "      <SUPPORT NAME=\"Base_sup\" BODY=\"Ground_bod\" NODE_LIST=\"";
+    for (int i = 0; i < base.node_count(); ++i) o << (i ? " " : "") << i + 1;
+    o << "\"/>\n    </FE_MODEL>\n    <INITIAL.FE_MODEL FE_MODEL=\"Blocks_fem\" SETTLE_TIME=\"0.05\"/>\n  </SYSTEM.MODEL>\n"
+      << "  <LOAD.SYSTEM_ACC AZ_FUNC=\"gz\" SYSTEM_LIST=\"S\"/>\n"
+      << "  <CONTACT.FE_FE NAME=\"Rest\" MASTER_SURFACE=\"/S/Blocks_fem/Base_grp\" SLAVE_SURFACE=\"/S/Blocks_fem/Top_grp\">\n"
+      << "    <CONTACT_FORCE.CHAR CHAR=\"Rest_chr\"/>\n  </CONTACT.FE_FE>\n"
+      << "  <OUTPUT_CONTACT NAME=\"rest_force\" CONTACT=\"Rest\"/>\n";
+    const auto r = occ::solver::testing::run(model_of(o.str(), "resting_block"), "resting_block");
+    ASSERT_TRUE(r.result.completed) << r.result.message;
+    const double weight = rho * a * a * a * g;
+    const std::vector<double> X = r.file.component("rest_force", "X"), Y = r.file.component("rest_force", "Y"),
+                              Z = r.file.component("rest_force", "Z"), R = r.file.component("rest_force", "RES");
+    ASSERT_EQ(Z.size(), 11u);
+    double worst = 0, side = 0;
+    for (size_t i = 0; i < Z.size(); ++i) {
+        worst = std::max({worst, std::abs(Z[i] - weight) / weight, std::abs(R[i] - weight) / weight});
+        side = std::max({side, std::abs(X[i]) / weight, std::abs(Y[i]) / weight});
+    }
+    EXPECT_LT(worst, 1e-3) << "the contact carries " << Z.front() << " N of " << weight << " N";
+    EXPECT_LT(side, 1e-9);
+    const double balance = occ::solver::testing::max_abs(r.file.read_doubles("/energy/balance_error"));
+    EXPECT_LT(balance, 1e-6);
+    occ_test::record(occ_test::current_test(), "OUTPUT_CONTACT Z and RES vs the resting block's weight", worst, 1e-3, "relative");
+}
+
+// A shell is two-sided, and a node touching it keeps the side it came from. The cube of
+// ShellThicknessHoldsASolidAtItsFace falls at 1 m/s on a 10 mm sheet held by a soft contact
+// (k_s = 2e5 Pa/m: over the cube's 4e-4 m^2 the undamped rigid cube would stop 1/2 k d^2 =
+// 1/2 m v^2 at d = 10 mm below the face, 5 mm past the mid-surface). Its nodes do cross the
+// mid-surface (checked), and are still pushed back up: the cube leaves upwards with its impact
+// speed (elastic, undamped: energy within the issue's 1 %). A node that took the side it now
+// is on would be pushed on through the sheet.
+TEST(ContactFeFe, ANodePastAShellsMidSurfaceIsPushedBackToItsSide) {
+    const double T = 0.01, v0 = 1;
+    const int nc = fe::box_mesh(4, 4, 4, {0.02, 0.02, 0.02}).node_count();
+    std::string deck = cube_on_sheet_deck(T, 2e5, 0);
+    const std::string time = "TIME_END=\"0.004\" TIME_STEP=\"2e-6\"";   // the contact lasts pi sqrt(m / k) = 31 ms
+    deck.replace(deck.find(time), time.size(), "TIME_END=\"0.04\" TIME_STEP=\"2e-5\"");
+    const std::string steel = "NAME=\"Steel\"";   // rigid: its shells' 1 us step would set the run's
+    deck.replace(deck.find(steel), steel.size(), steel + " RIGID=\"ON\"");
+    occ_test::HybridRun r(model_of(deck, "shell_side"));
+    for (int i = 0; i < nc; ++i) r.fe.v[3 * static_cast<size_t>(i) + 2] = -v0;
+    double lowest = 1;
+    for (int i = 0; i < 2000 && !r.fe.failed; ++i) {
+        r.step();
+        for (int k = 0; k < nc; ++k) lowest = std::min(lowest, r.fe.x[3 * static_cast<size_t>(k) + 2]);
+    }
+    double pz = 0, m = 0, T_kin = 0;
+    for (int k = 0; k < nc; ++k) {
+        const auto q = static_cast<size_t>(k);
+        pz += r.model.fe.mass[q] * r.fe.v[3 * q + 2];
+        m += r.model.fe.mass[q];
+        for (int c = 0; c < 3; ++c) T_kin += 0.5 * r.model.fe.mass[q] * r.fe.v[3 * q + static_cast<size_t>(c)] * r.fe.v[3 * q + static_cast<size_t>(c)];
+    }
+    const fe::FeEnergies e = fe::energies(r.model.fe, r.fe);
+    const double E0 = 0.5 * m * v0 * v0, energy = std::abs(e.kinetic + e.internal + e.hourglass - E0) / E0;
+    EXPECT_LT(lowest, 0) << "the nodes never crossed the mid-surface: the test shows nothing";
+    EXPECT_GT(pz / m, 0.9 * v0) << "the cube was not sent back up (" << pz / m << " m/s)";
+    EXPECT_LT(energy, 0.01);
+    occ_test::record(occ_test::current_test(), "energy after the rebound vs before", energy, 0.01, "relative");
 }
