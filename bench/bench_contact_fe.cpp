@@ -30,15 +30,19 @@ namespace {
 
 using namespace occ::solver;
 
+// Both decks' start: the time, a linear contact stress of 1e9 Pa/m named "chr".
+const char* kHead =
+    "<MADYMO>\n  <CONTROL_ANALYSIS.TIME TIME_END=\"1e-3\" TIME_STEP=\"1e-5\"/>\n"
+    "  <FUNCTION.XY NAME=\"stress\"><TABLE TYPE=\"XY_PAIR\">| XI YI |\n0 0\n1 1e9\n</TABLE></FUNCTION.XY>\n"
+    "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"stress\"/>\n";
+constexpr double kElement = 0.01;   // element edge (m)
+
 std::string sheets_deck(int n, bool fe_fe) {
     std::ostringstream o;
     o.precision(10);
-    const double l = 0.01;
+    const double l = kElement;
     const int nn = (n + 1) * (n + 1);
-    o << "<MADYMO>\n  <CONTROL_ANALYSIS.TIME TIME_END=\"1e-3\" TIME_STEP=\"1e-5\"/>\n"
-      << "  <FUNCTION.XY NAME=\"stress\"><TABLE TYPE=\"XY_PAIR\">| XI YI |\n0 0\n1 1e9\n</TABLE></FUNCTION.XY>\n"
-      << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"stress\"/>\n"
-      << "  <SYSTEM.REF_SPACE NAME=\"Ground\">\n"
+    o << kHead << "  <SYSTEM.REF_SPACE NAME=\"Ground\">\n"
       << "    <SURFACE.PLANE NAME=\"Floor\" POINT_1=\"-1 -1 0.0005\" POINT_2=\"2 -1 0.0005\" POINT_3=\"-1 2 0.0005\"/>\n"
       << "  </SYSTEM.REF_SPACE>\n  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"F\">\n"
       << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\">| ID X Y Z |\n";
@@ -74,12 +78,9 @@ std::string sheets_deck(int n, bool fe_fe) {
 std::string blocks_deck(int n, bool edges) {
     std::ostringstream o;
     o.precision(10);
-    const double l = 0.01;
+    const double l = kElement;
     const int nn = (n + 1) * (n + 1);
-    o << "<MADYMO>\n  <CONTROL_ANALYSIS.TIME TIME_END=\"1e-3\" TIME_STEP=\"1e-5\"/>\n"
-      << "  <FUNCTION.XY NAME=\"stress\"><TABLE TYPE=\"XY_PAIR\">| XI YI |\n0 0\n1 1e9\n</TABLE></FUNCTION.XY>\n"
-      << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"stress\"/>\n"
-      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"F\">\n"
+    o << kHead << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"F\">\n"
       << "      <TABLE TYPE=\"COORDINATE.CARTESIAN\">| ID X Y Z |\n";
     const double z[4] = {0, l, l - 1e-4, 2 * l - 1e-4};   // lower block's layers, then the upper's
     for (int s = 0; s < 4; ++s)

@@ -173,24 +173,27 @@ struct Pair {
 
 }  // namespace
 
+namespace {
+// Whether p1 + q lies in the parallelogram p1 + s e1 + t e2, s, t in [0, 1] (n its unit normal,
+// area |e1 x e2|): the coordinates from the dual basis (e2 x n, n x e1) / area.
+bool in_parallelogram(const Vec3& q, const Vec3& e1, const Vec3& e2, const Vec3& n, double area) {
+    const double s = q.dot(e2.cross(n)) / area, t = q.dot(n.cross(e1)) / area;
+    return s >= 0 && s <= 1 && t >= 0 && t <= 1;
+}
+
+template <class Shape>
+Vec3 point_of(const Shape& s, const Vec3& d) {
+    Vec3 x;
+    evaluate(s, d, &x, nullptr);
+    return x;
+}
+}  // namespace
+
 double support(const Ellipsoid& e, const Vec3& d) { return evaluate(e, d, nullptr, nullptr); }
-
-Vec3 support_point(const Ellipsoid& e, const Vec3& d) {
-    Vec3 x;
-    evaluate(e, d, &x, nullptr);
-    return x;
-}
-
+Vec3 support_point(const Ellipsoid& e, const Vec3& d) { return point_of(e, d); }
 double support_hessian(const Ellipsoid& e, const Vec3& d, Vec3& x, Mat3& H) { return evaluate(e, d, &x, &H); }
-
 double support(const Cylinder& c, const Vec3& d) { return evaluate(c, d, nullptr, nullptr); }
-
-Vec3 support_point(const Cylinder& c, const Vec3& d) {
-    Vec3 x;
-    evaluate(c, d, &x, nullptr);
-    return x;
-}
-
+Vec3 support_point(const Cylinder& c, const Vec3& d) { return point_of(c, d); }
 double support_hessian(const Cylinder& c, const Vec3& d, Vec3& x, Mat3& H) { return evaluate(c, d, &x, &H); }
 
 ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, const Vec3& p1, const Vec3& e1,
@@ -206,10 +209,7 @@ ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, c
     cp.penetration = h - n.dot(c - p1);
     cp.point_slave = c + R * x;
     cp.point_master = cp.point_slave + cp.penetration * n;
-    // Coordinates in the parallelogram: r = s e1 + t e2, solved with the dual basis (e2 x n, n x e1) / area.
-    const Vec3 r = cp.point_master - p1;
-    const double s = r.dot(e2.cross(n)) / area, t = r.dot(n.cross(e1)) / area;
-    cp.touching = cp.penetration > 0 && cp.penetration < 2 * h && s >= 0 && s <= 1 && t >= 0 && t <= 1;
+    cp.touching = cp.penetration > 0 && cp.penetration < 2 * h && in_parallelogram(cp.point_master - p1, e1, e2, n, area);
     return cp;
 }
 
@@ -449,9 +449,7 @@ ContactPoint cylinder_plane(const Vec3& c, const Mat3& R, const Cylinder& cyl, c
     }
     cp.point_master = centroid - n.dot(centroid - p1) * n;
     cp.point_slave = cp.point_master - cp.penetration * n;
-    const Vec3 q = cp.point_master - p1;
-    const double s = q.dot(e2.cross(n)) / area, t = q.dot(n.cross(e1)) / area;
-    cp.touching = cp.penetration > 0 && cp.penetration < 2 * h && s >= 0 && s <= 1 && t >= 0 && t <= 1;
+    cp.touching = cp.penetration > 0 && cp.penetration < 2 * h && in_parallelogram(cp.point_master - p1, e1, e2, n, area);
     return cp;
 }
 

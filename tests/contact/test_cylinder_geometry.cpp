@@ -14,11 +14,15 @@
 #include <vector>
 
 #include "solver/contact/geometry.hpp"
+#include "support/random_geometry.hpp"
 #include "support/verification.hpp"
 
 namespace {
 
 namespace ct = occ::solver::contact;
+using occ_test::fibonacci;
+using occ_test::random_rotation;
+using occ_test::random_unit;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
@@ -26,19 +30,7 @@ const ct::Cylinder kCyl{0.1, 0.2};   // radius, half-length: every test's cylind
 const double kR = kCyl.radius, kL = kCyl.half_length;
 const double kTolAxial = 4.1e-5 * kL, kTolLateral = 5.4e-5 * kR;   // cylinder_plane's quadrature (see Centroid...)
 
-Mat3 random_rotation(std::mt19937& rng) {
-    std::normal_distribution<double> n;
-    return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
-}
-Vec3 random_unit(std::mt19937& rng) {
-    std::normal_distribution<double> n;
-    return Vec3(n(rng), n(rng), n(rng)).normalized();
-}
 double uniform(std::mt19937& rng, double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
-Vec3 fibonacci(int i, int N) {   // point i of an N-point Fibonacci lattice on the unit sphere
-    const double z = 1 - (2.0 * i + 1) / N, r = std::sqrt(1 - z * z), phi = i * M_PI * (3 - std::sqrt(5.0));
-    return Vec3(r * std::cos(phi), r * std::sin(phi), z);
-}
 double signed_distance(const Vec3& q) {   // of a local point to the cylinder's surface, exactly (< 0 inside)
     const double ax = std::abs(q[0]) - kL, rad = std::hypot(q[1], q[2]) - kR;
     return ax <= 0 && rad <= 0 ? std::max(ax, rad) : std::hypot(std::max(ax, 0.0), std::max(rad, 0.0));

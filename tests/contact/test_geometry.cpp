@@ -9,29 +9,18 @@
 #include <vector>
 
 #include "solver/contact/geometry.hpp"
+#include "support/random_geometry.hpp"
 #include "support/verification.hpp"
 
 namespace {
 
 namespace ct = occ::solver::contact;
+using occ_test::fibonacci;
+using occ_test::random_rotation;
+using occ_test::random_unit;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-Mat3 random_rotation(std::mt19937& rng) {
-    std::normal_distribution<double> n;
-    return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
-}
-
-Vec3 random_unit(std::mt19937& rng) {
-    std::normal_distribution<double> n;
-    return Vec3(n(rng), n(rng), n(rng)).normalized();
-}
-
-// Point i of an N-point Fibonacci lattice on the unit sphere (nearly uniform, spacing ~ sqrt(4 pi / N)).
-Vec3 fibonacci(int i, int N) {
-    const double z = 1 - (2.0 * i + 1) / N, r = std::sqrt(1 - z * z), phi = i * M_PI * (3 - std::sqrt(5.0));
-    return Vec3(r * std::cos(phi), r * std::sin(phi), z);
-}
 
 // The implicit function sum (|x_i| / a_i)^n (1 on the surface).
 double implicit(const ct::Ellipsoid& e, const Vec3& x) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "solver/contact/search.hpp"
+#include "support/random_geometry.hpp"
 #include "support/verification.hpp"
 
 #include "support/allocation_counter.hpp"
@@ -29,11 +30,7 @@ namespace ct = occ::solver::contact;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using ct::Segment;
-
-Mat3 random_rotation(std::mt19937& rng) {
-    std::normal_distribution<double> n;
-    return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
-}
+using occ_test::random_rotation;
 
 Vec3 at(const std::vector<double>& x, int i) { return Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]); }
 int add(std::vector<double>& x, const Vec3& p) {

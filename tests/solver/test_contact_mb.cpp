@@ -184,7 +184,19 @@ TEST(ContactMb, BallOnATiltedPlaneSlidesOrRollsAsCoulombSays) {
 // line would change the angular momentum by its couple, of order 1e-3 here); the kinetic
 // energy after they separate is the one before, to the kink error of the touching and
 // separating steps (k (v dt)^2 / 2 = 2e-5 of it per crossing: tolerance 5e-5).
-TEST(ContactMb, TwoEllipsoidsCollidingKeepMomentumAngularMomentumAndEnergy) {
+namespace {
+
+// Two free 1 kg bodies A and B (isotropic inertia 0.002 kg m^2) without gravity, A at
+// (-0.2, 0.03, 0) turned by r2_a about y and 0.3 about z, moving at 2 m/s along x and spinning
+// at 1 rad/s about z, B at (0.2, 0, 0) turned by -0.2 about z, at rest; `surface_a` and
+// `surface_b` their surfaces (named EA and EB, CHAR "ell_chr": linear, 1e5 N/m), A the master.
+// Steps 0.2 s and measures the worst momentum and angular momentum changes over the run and the
+// kinetic energy after against before.
+struct Collision {
+    bool touched = false, touching_at_end = false;
+    double dP = 0, dL = 0, dT = 0, vb = 0, contact_energy = 0;
+};
+Collision collide(const std::string& surface_a, const std::string& surface_b, double r2_a, const std::string& tag) {
     const double dt = 1e-5;
     std::string d = head(0.2, dt);
     d += occ::solver::testing::linear("ell_load", 1e5);
@@ -194,13 +206,11 @@ TEST(ContactMb, TwoEllipsoidsCollidingKeepMomentumAngularMomentumAndEnergy) {
         d += std::string("    <BODY.RIGID NAME=\"") + b + "\" MASS=\"1\" INERTIA=\"0.002 0.002 0.002 0 0 0\"/>\n" +
              "    <JOINT.FREE NAME=\"J" + b + "\"><CRDSYS_OBJECT_2.MB BODY=\"" + b + "\"/></JOINT.FREE>\n" +
              "    <INITIAL.JOINT_POS JOINT=\"J" + b + "\" D1=\"" + (a ? "-0.2" : "0.2") + "\" D2=\"" + (a ? "0.03" : "0") +
-             "\" R3=\"" + (a ? "0.3" : "-0.2") + "\"/>\n" +
-             (a ? "    <INITIAL.JOINT_VEL JOINT=\"JA\" V1=\"2\" V6=\"1\"/>\n" : "") +
-             "    <SURFACE.ELLIPSOID NAME=\"E" + b + "\" SEMI_AXIS=\"0.1 0.06 0.05\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"" + b +
-             "\"/></SURFACE.ELLIPSOID>\n";
+             "\" R2=\"" + std::to_string(a ? r2_a : 0.0) + "\" R3=\"" + (a ? "0.3" : "-0.2") + "\"/>\n" +
+             (a ? "    <INITIAL.JOINT_VEL JOINT=\"JA\" V1=\"2\" V6=\"1\"/>\n" : "") + "    " + (a ? surface_a : surface_b) + "\n";
     }
     d += "  </SYSTEM.MODEL>\n  <CONTACT.MB_MB NAME=\"Hit\" MASTER_SURFACE=\"/S/EA\" SLAVE_SURFACE=\"/S/EB\"/>\n";
-    ContactStepper s(model_of(d, "ellipsoids"));
+    ContactStepper s(model_of(d, tag));
     auto momentum = [&](Vec3& P, Vec3& L, double& T) {
         P = L = Vec3::Zero();
         T = 0;
@@ -214,26 +224,43 @@ TEST(ContactMb, TwoEllipsoidsCollidingKeepMomentumAngularMomentumAndEnergy) {
     Vec3 P0, L0, P, L;
     double T0, T;
     momentum(P0, L0, T0);
-    double dP = 0, dL = 0;
-    bool touched = false;
+    Collision c;
     for (int i = 0; i < 20000; ++i) {
         s.step(dt);
         momentum(P, L, T);
-        dP = std::max(dP, (P - P0).norm() / P0.norm());
-        dL = std::max(dL, (L - L0).norm() / std::max(L0.norm(), 1e-3));
-        touched = touched || s.cs.out[0].point.touching;
+        c.dP = std::max(c.dP, (P - P0).norm() / P0.norm());
+        c.dL = std::max(c.dL, (L - L0).norm() / std::max(L0.norm(), 1e-3));
+        c.touched = c.touched || s.cs.out[0].point.touching;
     }
-    ASSERT_TRUE(touched) << "the ellipsoids never met";
-    EXPECT_FALSE(s.cs.out[0].point.touching) << "still in contact at the end";
-    EXPECT_GT(s.st.body_vel[1].x(), 0.5) << "the struck body hardly moved";
-    EXPECT_LT(dP, 1e-12);
-    EXPECT_LT(dL, 1e-10);
-    const double dT = std::abs(T - T0) / T0;
-    EXPECT_LT(dT, 5e-5) << "kinetic energy " << T << " J after, " << T0 << " J before";
-    EXPECT_LT(std::abs(contact::contact_energy(s.cs)) / T0, 5e-5) << "the contact gave back what it took";
-    occ_test::record(occ_test::current_test(), "momentum change (relative)", dP, 1e-12, "relative");
-    occ_test::record(occ_test::current_test(), "angular momentum change (relative)", dL, 1e-10, "relative");
-    occ_test::record(occ_test::current_test(), "kinetic energy after separation vs before", dT, 5e-5, "relative");
+    c.touching_at_end = s.cs.out[0].point.touching;
+    c.vb = s.st.body_vel[1].x();
+    c.dT = std::abs(T - T0) / T0;
+    c.contact_energy = std::abs(contact::contact_energy(s.cs)) / T0;
+    return c;
+}
+
+void expect_conserved(const Collision& c) {
+    ASSERT_TRUE(c.touched) << "the bodies never met";
+    EXPECT_FALSE(c.touching_at_end) << "still in contact at the end";
+    EXPECT_GT(c.vb, 0.5) << "the struck body hardly moved";
+    EXPECT_LT(c.dP, 1e-12);
+    EXPECT_LT(c.dL, 1e-10);
+    EXPECT_LT(c.dT, 5e-5) << "kinetic energy after vs before";
+    EXPECT_LT(c.contact_energy, 5e-5) << "the contact gave back what it took";
+    occ_test::record(occ_test::current_test(), "momentum change (relative)", c.dP, 1e-12, "relative");
+    occ_test::record(occ_test::current_test(), "angular momentum change (relative)", c.dL, 1e-10, "relative");
+    occ_test::record(occ_test::current_test(), "kinetic energy after separation vs before", c.dT, 5e-5, "relative");
+}
+
+const char* kEllipsoidA =
+    R"(<SURFACE.ELLIPSOID NAME="EA" SEMI_AXIS="0.1 0.06 0.05" CHAR="ell_chr"><CRDSYS_OBJECT_1.MB BODY="A"/></SURFACE.ELLIPSOID>)";
+const char* kEllipsoidB =
+    R"(<SURFACE.ELLIPSOID NAME="EB" SEMI_AXIS="0.1 0.06 0.05" CHAR="ell_chr"><CRDSYS_OBJECT_1.MB BODY="B"/></SURFACE.ELLIPSOID>)";
+
+}  // namespace
+
+TEST(ContactMb, TwoEllipsoidsCollidingKeepMomentumAngularMomentumAndEnergy) {
+    expect_conserved(collide(kEllipsoidA, kEllipsoidB, 0, "ellipsoids"));
 }
 
 // CONTACT_TYPE=COMBINED: the floor's and the ball's characteristics in series. Reference: for
@@ -531,52 +558,7 @@ TEST(ContactMb, BallBouncesOffACylinderAsOffItsSurfaceNormal) {
 // deepest point the contact gives back what it took (kinetic energy 5e-5, the two ellipsoids'
 // bound: the kinks at touching and separation).
 TEST(ContactMb, CylinderAndEllipsoidCollidingKeepMomentumAngularMomentumAndEnergy) {
-    const double dt = 1e-5;
-    std::string d = head(0.2, dt);
-    d += occ::solver::testing::linear("ell_load", 1e5);
-    d += "  <CHARACTERISTIC.CONTACT NAME=\"ell_chr\" LOAD_FUNC=\"ell_load\"/>\n  <SYSTEM.MODEL NAME=\"S\">\n";
-    for (const char* b : {"A", "B"}) {
-        const bool a = b[0] == 'A';
-        d += std::string("    <BODY.RIGID NAME=\"") + b + "\" MASS=\"1\" INERTIA=\"0.002 0.002 0.002 0 0 0\"/>\n" +
-             "    <JOINT.FREE NAME=\"J" + b + "\"><CRDSYS_OBJECT_2.MB BODY=\"" + b + "\"/></JOINT.FREE>\n" +
-             "    <INITIAL.JOINT_POS JOINT=\"J" + b + "\" D1=\"" + (a ? "-0.2" : "0.2") + "\" D2=\"" + (a ? "0.03" : "0") +
-             "\" R2=\"" + (a ? "0.5" : "0") + "\" R3=\"" + (a ? "0.3" : "-0.2") + "\"/>\n" +
-             (a ? "    <INITIAL.JOINT_VEL JOINT=\"JA\" V1=\"2\" V6=\"1\"/>\n" : "") +
-             (a ? "    <SURFACE.CYLINDER NAME=\"EA\" RADIUS=\"0.05\" LENGTH=\"0.16\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"A\"/></SURFACE.CYLINDER>\n"
-                : "    <SURFACE.ELLIPSOID NAME=\"EB\" SEMI_AXIS=\"0.1 0.06 0.05\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"B\"/></SURFACE.ELLIPSOID>\n");
-    }
-    d += "  </SYSTEM.MODEL>\n  <CONTACT.MB_MB NAME=\"Hit\" MASTER_SURFACE=\"/S/EA\" SLAVE_SURFACE=\"/S/EB\"/>\n";
-    ContactStepper s(model_of(d, "cylinder_ellipsoid"));
-    auto momentum = [&](Vec3& P, Vec3& L, double& T) {
-        P = L = Vec3::Zero();
-        T = 0;
-        for (size_t b = 0; b < 2; ++b) {
-            const Vec3 v = s.st.body_vel[b] + s.st.body_omega[b].cross(s.st.body_com[b] - s.st.body_pos[b]);
-            P += v;
-            L += s.st.body_com[b].cross(v) + 0.002 * s.st.body_omega[b];
-            T += 0.5 * v.squaredNorm() + 0.5 * 0.002 * s.st.body_omega[b].squaredNorm();
-        }
-    };
-    Vec3 P0, L0, P, L;
-    double T0, T;
-    momentum(P0, L0, T0);
-    double dP = 0, dL = 0;
-    bool touched = false;
-    for (int i = 0; i < 20000; ++i) {
-        s.step(dt);
-        momentum(P, L, T);
-        dP = std::max(dP, (P - P0).norm() / P0.norm());
-        dL = std::max(dL, (L - L0).norm() / std::max(L0.norm(), 1e-3));
-        touched = touched || s.cs.out[0].point.touching;
-    }
-    ASSERT_TRUE(touched) << "the bodies never met";
-    EXPECT_FALSE(s.cs.out[0].point.touching) << "still in contact at the end";
-    EXPECT_GT(s.st.body_vel[1].x(), 0.5) << "the struck body hardly moved";
-    EXPECT_LT(dP, 1e-12);
-    EXPECT_LT(dL, 1e-10);
-    const double dT = std::abs(T - T0) / T0;
-    EXPECT_LT(dT, 5e-5) << "kinetic energy " << T << " J after, " << T0 << " J before";
-    occ_test::record(occ_test::current_test(), "momentum change (relative)", dP, 1e-12, "relative");
-    occ_test::record(occ_test::current_test(), "angular momentum change (relative)", dL, 1e-10, "relative");
-    occ_test::record(occ_test::current_test(), "kinetic energy after separation vs before", dT, 5e-5, "relative");
+    const char* cylinder =
+        R"(<SURFACE.CYLINDER NAME="EA" RADIUS="0.05" LENGTH="0.16" CHAR="ell_chr"><CRDSYS_OBJECT_1.MB BODY="A"/></SURFACE.CYLINDER>)";
+    expect_conserved(collide(cylinder, kEllipsoidB, 0.5, "cylinder_ellipsoid"));
 }
