@@ -235,7 +235,7 @@ Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, do
         const double scale = ch.stress ? A : 1.0;
         Fn += scale * (mb::char_elastic(ch, slot.history, delta) + mb::char_damping(model, ch, rate));
     } else {
-        Fn += kPenaltyScale * m / (dt_e * dt_e) * delta;   // the element's own stiffness, a tenth of it
+        Fn += kPenaltyScale * m / (dt_e * dt_e) * delta;   // the element's own stiffness (contact_fe.hpp)
     }
     spring = Spring{};
     if (free && m > 0 && std::isfinite(dt_e)) node_spring(model, C, ci, A, m, dt_e, delta, spring.k, spring.c);
@@ -478,7 +478,11 @@ bool edge_wedge(const fe::FeState& fe, const FeSurface& F, size_t e, Vec3& n) {
 // The force, as a node's (its history in the edge's slot), goes to the slave edge's nodes with
 // the weights (1 - s, s) and, opposite, to the master's with (1 - t, t): P - Q is parallel to m,
 // so momentum and angular momentum are exchanged exactly (frictionless). In self contact each
-// pair of edges is taken once.
+// pair of edges is taken once. As the crossing slides along the edges it is handed on, not
+// lost: a touching edge moves to a master edge next to its own once the crossing has left its
+// own (5 % slack along the master edge), and a slave edge next to one that touched at the
+// cycle's start takes a crossing at that master edge or one next to it; both without the
+// in-front test (already deep, they would be dropped) and with the push's side kept.
 void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe::FeState& fe, ContactState& cs) {
     const Contact& C = model.contacts[ci];
     const FeSurface& M = model.fe_surfaces[static_cast<size_t>(C.fe_master)];
@@ -498,6 +502,13 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
     };
     Vec3& resultant = cs.fe_resultant[ci];
     NodeSlot* slots = cs.fe_edge_slots.data() + cs.fe_edge_first[ci];
+    std::int32_t* prev = cs.fe_edge_prev.data();
+    for (size_t k = 0; k < S.edges.size(); ++k) prev[k] = slots[k].state == kTouching ? slots[k].segment : -1;
+    auto next_to = [&M](std::int32_t e1, std::int32_t e2) {   // master edges sharing a node (or one edge)
+        const auto& a = M.edges[static_cast<size_t>(e1)];
+        const auto& b = M.edges[static_cast<size_t>(e2)];
+        return a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1];
+    };
     for (size_t k = 0; k < S.edges.size(); ++k) {
         NodeSlot& slot = slots[k];
         const std::int32_t a = S.edges[k][0], b = S.edges[k][1];
@@ -509,6 +520,15 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
         EdgeHit best_hit;
         Vec3 best_m = Vec3::Zero();
         double best_depth = 0;
+        // where a crossing is handed on from (the side its push keeps), null: none
+        auto handed = [&](std::int32_t me) -> const Vec3* {
+            if (touching) return next_to(me, slot.segment) ? &slot.guess : nullptr;
+            for (std::int32_t i = S.edge_first[k]; i < S.edge_first[k + 1]; ++i) {
+                const auto k2 = static_cast<size_t>(S.edge_neighbours[static_cast<size_t>(i)]);
+                if (prev[k2] >= 0 && next_to(me, prev[k2])) return &slots[k2].guess;
+            }
+            return nullptr;
+        };
         auto consider = [&](std::int32_t me) {
             const auto e = static_cast<size_t>(me);
             const std::int32_t c = M.edges[e][0], d = M.edges[e][1];
@@ -517,16 +537,17 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
             const bool own = touching && me == slot.segment;
             const Vec3 q0 = node_x(fe, c), q1 = node_x(fe, d);
             const EdgeHit h = edge_edge(p0, p1, q0, q1);
-            const double slack = own ? 0.05 : 0.0;
-            if (h.parallel || !(h.s > -slack && h.s < 1 + slack && h.t > -slack && h.t < 1 + slack)) return;
+            const double slack = own ? 0.05 : 0.0;   // along the master edge (the slave's neighbour takes over at its node)
+            if (h.parallel || !(h.s >= 0 && h.s <= 1 && h.t > -slack && h.t < 1 + slack)) return;
             Vec3 nm;
             if (!edge_wedge(fe, M, e, nm)) return;
+            const Vec3* side = handed(me);
             Vec3 m = (p1 - p0).cross(q1 - q0).normalized();
-            if (own ? m.dot(slot.guess) < 0 : m.dot(nm) < 0) m = -m;
-            if (!own && !(m.dot(nm) > 0 && m.dot(ns) < 0)) return;   // the edges face each other
+            if (side ? m.dot(*side) < 0 : m.dot(nm) < 0) m = -m;
+            if (!side && !(m.dot(nm) > 0 && m.dot(ns) < 0)) return;   // the edges face each other
             const double gap = (h.P - h.Q).dot(m), depth = -gap;
             if (!(depth > 0) || depth > capture) return;
-            if (!own && !start) {   // it crossed in this cycle: in front of the master edge before
+            if (!side && !start) {   // it crossed in this cycle: in front of the master edge before
                 const Vec3 vP = (1 - h.s) * node_v(fe, a) + h.s * node_v(fe, b), vQ = (1 - h.t) * node_v(fe, c) + h.t * node_v(fe, d);
                 if (gap - dt * (vP - vQ).dot(m) < 0) return;
             }
@@ -705,6 +726,7 @@ void init_fe_contacts(const Model& model, ContactState& cs) {
     cs.fe_edge_slots.assign(static_cast<size_t>(cs.fe_edge_first[nc]), NodeSlot{});
     cs.fe_edge_search.assign(nc, BucketSearch{});
     cs.fe_edge_mid.assign(3 * edges_max, 0.0);
+    cs.fe_edge_prev.assign(edges_max, -1);
     cs.fe_contact_started.assign(nc, 0);
     cs.fe_search.assign(nc, BucketSearch{});
     cs.fe_node_normal.assign(surface_max, Vec3::Zero());

@@ -474,6 +474,14 @@ ContactPoint cylinder_ellipsoid(const Vec3& cc, const Mat3& Rc, const Cylinder& 
         const bool on_ridge = along < 1e-9 || along > 1 - 1e-12;
         if (best.g >= 0 && (!on_ridge || where == kRim || !ridge_is_minimum(P, best.d, where == kEnd)))
             consider(P.minimise(on_ridge && where != kRim ? off_ridge(P, best.d, where == kEnd) : gd, kMaxNewton), kRim);
+        // a Newton run from a rim direction can stop next to an end's cone point or on the ridge
+        // where g has no minimum (its model points uphill there): once more from just off it
+        if (best.g >= 0) {
+            const double al = std::abs(best.d.dot(axis));
+            const bool near_end = al > 1 - 1e-9, near_side = al < 1e-6;
+            if ((near_end || near_side) && !ridge_is_minimum(P, best.d, near_end))
+                consider(P.minimise(off_ridge(P, best.d, near_end), kMaxNewton), kRim);
+        }
     } else if (best.g >= 0) {
         // cold: rim contacts from the line of centres and +- the ellipsoid's axes, the least polished
         CylinderPair::Min rim{std::numeric_limits<double>::infinity(), axis, Vec3::Zero(), Vec3::Zero()};
@@ -516,7 +524,10 @@ ContactPoint point_in_cylinder(const Vec3& c, const Mat3& R, const Cylinder& cyl
             depth = end;
         }
     } else {   // outside: the nearest point of the solid cylinder
-        surface = Vec3(std::clamp(q[0], -l, l), std::min(rho, r) * radial[1], std::min(rho, r) * radial[2]);
+        // over a face (rho <= r) the nearest point keeps q's own y, z (rescaling them by rho / rho
+        // leaves a round-off residue that tilts the normal of a point just off the face)
+        surface = rho <= r ? Vec3(std::clamp(q[0], -l, l), q[1], q[2])
+                           : Vec3(std::clamp(q[0], -l, l), r * radial[1], r * radial[2]);
         const Vec3 gap = q - surface;
         const double dist = gap.norm();
         normal = gap / dist;

@@ -741,19 +741,25 @@ private:
             for (int si : slave) {
                 const Surface& M = m_.surfaces[static_cast<size_t>(mi)];
                 const Surface& S = m_.surfaces[static_cast<size_t>(si)];
-                if (M.kind == SurfaceKind::Plane && S.kind == SurfaceKind::Plane)
-                    ix_.fail(r, "SLAVE_SURFACE", "\"" + M.name + "\" and \"" + S.name +
-                                                     "\" are both planes: no penetration is defined between two planes "
-                                                     "(give one side an ellipsoid)");
-                if (M.kind == SurfaceKind::Cylinder && S.kind == SurfaceKind::Cylinder)
-                    ix_.fail(r, "SLAVE_SURFACE", "\"" + M.name + "\" and \"" + S.name +
-                                                     "\" are both cylinders: contact between two cylinders is not built "
-                                                     "(give one of them as a SURFACE.ELLIPSOID, DEGREE 4 or more for a squarer end)");
+                // two planes or two cylinders: named as the contact's sides, an error; met inside
+                // GROUP_MBs (a model's surfaces against each other), that pair is left out, warned
+                const bool planes = M.kind == SurfaceKind::Plane && S.kind == SurfaceKind::Plane;
+                const bool cylinders = M.kind == SurfaceKind::Cylinder && S.kind == SurfaceKind::Cylinder;
+                const std::string unbuilt = !(planes || cylinders) ? std::string()
+                                            : "\"" + M.name + "\" and \"" + S.name + "\" are both " +
+                                                  (planes ? "planes: no penetration is defined between two planes (give one side an ellipsoid)"
+                                                          : "cylinders: contact between two cylinders is not built (give one of them as a "
+                                                            "SURFACE.ELLIPSOID, DEGREE 4 or more for a squarer end)");
+                if (!unbuilt.empty() && master.size() == 1 && slave.size() == 1) ix_.fail(r, "SLAVE_SURFACE", unbuilt);
                 if (mi == si || M.body == S.body) {
                     const std::string why = mi == si ? "\"" + M.name + "\" is on both sides"
                                             : M.body < 0 ? "\"" + M.name + "\" and \"" + S.name + "\" are both fixed in the reference space"
                                                          : "\"" + M.name + "\" and \"" + S.name + "\" are on the same body";
                     warn(r, "SLAVE_SURFACE", why + ": they never move against each other, the pair is left out");
+                    continue;
+                }
+                if (!unbuilt.empty()) {
+                    warn(r, "SLAVE_SURFACE", unbuilt + ": the pair is left out");
                     continue;
                 }
                 // a group on both sides (or overlapping groups) lists a pair twice: once is the contact

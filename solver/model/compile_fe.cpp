@@ -960,6 +960,17 @@ FeSurface fe_surface(const DeckIndex& ix, const Model& m, const FeGroups& groups
         }
         i = j;
     }
+    std::vector<std::pair<std::int32_t, std::int32_t>> at;   // (node, edge)
+    for (size_t e = 0; e < S.edges.size(); ++e)
+        for (const std::int32_t n : S.edges[e]) at.emplace_back(n, static_cast<std::int32_t>(e));
+    std::sort(at.begin(), at.end());
+    S.edge_first.assign(1, 0);
+    for (size_t e = 0; e < S.edges.size(); ++e) {
+        for (const std::int32_t n : S.edges[e])
+            for (auto it = std::lower_bound(at.begin(), at.end(), std::make_pair(n, std::int32_t{-1})); it != at.end() && it->first == n; ++it)
+                if (it->second != static_cast<std::int32_t>(e)) S.edge_neighbours.push_back(it->second);
+        S.edge_first.push_back(static_cast<std::int32_t>(S.edge_neighbours.size()));
+    }
     return S;
 }
 

@@ -271,6 +271,8 @@ struct FeSurface {
     // the edges of its solids' faces shared by exactly two of them (node indices, a < b) and
     // those two segments (edge-to-edge contact, CONTACT.FE_FE EDGE_TO_EDGE)
     std::vector<std::array<std::int32_t, 2>> edges, edge_segments;
+    // per edge, the edges that share a node with it: edge_neighbours[edge_first[e] .. edge_first[e + 1])
+    std::vector<std::int32_t> edge_first, edge_neighbours;
     parser::SourceLoc loc;
 };
 

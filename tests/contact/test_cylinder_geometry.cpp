@@ -643,3 +643,31 @@ TEST(CylinderPoint, ClosedFormsAndSampling) {
 }
 
 }  // namespace
+
+// Regressions found by review. (1) A warm start from a rim direction whose Newton run ends next
+// to an end's cone point, where g has no minimum (the ellipsoid's deepest point lies beyond the
+// face's radius): the depth must be the cold start's (to the minimisation's 1e-13, here 1e-12 of
+// the size), not the cone point's (3.2e-5 m deeper before the fix). (2) A point 4.4e-16 m off an
+// end face, with a ball radius: its normal is the face's exactly, not tilted by the round-off of
+// rescaling its radial offset (0.06 rad before the fix).
+TEST(CylinderEllipsoid, WarmStartNextToAnEndThatIsNoMinimum) {
+    const ct::Cylinder cyl{0.05, 0.1};
+    const ct::Ellipsoid e{Vec3(0.04907295583617638, 0.02950894843153009, 0.029207933886764494), 4};
+    const Vec3 ce(-0.04570406673452921, 0.089062847057590627, 0.11438288241267604);
+    const Vec3 guess(-0.3298682277019761, 0.65419581712396446, 0.68059884308619423);
+    const Mat3 Rc = Eigen::Quaterniond(0.57686949711377533, 0.72499588132891946, -0.038473235292593833, -0.37432922076953085)
+                        .normalized().toRotationMatrix();
+    const Mat3 Re = Eigen::Quaterniond(-0.43572684646729914, 0.58179558453290914, 0.35062522735532925, 0.59052346526424926)
+                        .normalized().toRotationMatrix();
+    const ct::ContactPoint warm = ct::cylinder_ellipsoid(Vec3::Zero(), Rc, cyl, ce, Re, e, guess);
+    const ct::ContactPoint cold = ct::cylinder_ellipsoid(Vec3::Zero(), Rc, cyl, ce, Re, e);
+    EXPECT_NEAR(warm.penetration, cold.penetration, 1e-12 * 0.3);
+    EXPECT_LT((warm.normal - cold.normal).norm(), 1e-6);
+}
+
+TEST(CylinderPoint, JustOffAFaceThePushIsTheFacesNormal) {
+    const ct::Cylinder cyl{1, 2};
+    const ct::ContactPoint cp = ct::point_in_cylinder(Vec3::Zero(), Mat3::Identity(), cyl, Vec3(2 + 4.4e-16, 0.2, 0.3), 1e-3);
+    EXPECT_TRUE(cp.touching);
+    EXPECT_LT((cp.normal - Vec3::UnitX()).norm(), 1e-12) << cp.normal.transpose();
+}

@@ -859,16 +859,26 @@ namespace {
 // other: A by 45 degrees about x (its lowest edge along x), B about y (its highest along y),
 // A above B with `gap` between the edges, which cross at their middles; one FE model, A's group
 // the slave, B's the master (self: both cubes one group in contact with itself). A linear FORCE
-// characteristic k (N per node, or per edge pair).
-std::string crossed_cubes_deck(int n, double gap, double k, bool edges, double t_end, double h, bool self = false) {
-    const double a = 0.02, s2 = std::sqrt(0.5), lift = a * s2 + 0.5 * gap;
+// characteristic k (N per node, or per edge pair). B may be turned by psi about z and moved by
+// (ox, oy), so that the crossing is off the edges' middles and slides along them.
+struct Crossing {
+    int n = 3;
+    bool edges = true, self = false;
+    double psi = 0, ox = 0, oy = 0;
+    double vx = 0;   // A's sliding speed along its edge
+};
+std::string crossed_cubes_deck(const Crossing& cfg, double gap, double k, double t_end, double h) {
+    const int n = cfg.n;
+    const bool edges = cfg.edges, self = cfg.self;
+    const double a = 0.02, s2 = std::sqrt(0.5), lift = a * s2 + 0.5 * gap, turn = cfg.psi, shift[2] = {cfg.ox, cfg.oy};
     const fe::BoxMesh cube = fe::box_mesh(n, n, n, {a, a, a}, {-a / 2, -a / 2, -a / 2});
     std::vector<fe::BoxMesh> cubes(2, cube);
     for (int c = 0; c < 2; ++c)
         for (int i = 0; i < cube.node_count(); ++i) {
             const double x = cube.x[3 * i], y = cube.x[3 * i + 1], z = cube.x[3 * i + 2];
-            const Vec3 p = c == 0 ? Vec3(x, s2 * (y - z), s2 * (y + z) + lift)    // about x
-                                  : Vec3(s2 * (x + z), y, s2 * (z - x) - lift);   // about y
+            Vec3 p = c == 0 ? Vec3(x, s2 * (y - z), s2 * (y + z) + lift)    // about x
+                            : Vec3(s2 * (x + z), y, s2 * (z - x) - lift);   // about y
+            if (c == 1) p = Eigen::AngleAxisd(turn, Vec3::UnitZ()) * p + Vec3(shift[0], shift[1], 0);
             for (int q = 0; q < 3; ++q) cubes[static_cast<size_t>(c)].x[3 * i + q] = p[q];
         }
     std::ostringstream o;
@@ -893,6 +903,47 @@ std::string crossed_cubes_deck(int n, double gap, double k, bool edges, double t
 
 }  // namespace
 
+namespace {
+
+struct Outcome {
+    double deepest = 0, dP = 0, dL = 0, va = 0, vb = 0, energy = 0;
+};
+// Cube A falls at v0 (and slides at x.vx); after t_end: the deepest crossing of A's lowest node
+// below B's highest, the worst momentum and angular momentum changes, the cubes' mean vertical
+// speeds, the energy against the impact's.
+Outcome run_crossed(const Crossing& x, double v0, double k, double h, double t_end, double gap) {
+    occ_test::HybridRun r(model_of(crossed_cubes_deck(x, gap, k, t_end, h), "crossed_cubes"));
+    const size_t nn = r.model.fe.node_ids.size(), half = nn / 2;
+    for (size_t i = 0; i < half; ++i) r.fe.v[3 * i + 2] = -v0, r.fe.v[3 * i] = x.vx;   // cube A falls
+    auto moments = [&](Vec3& P, Vec3& L) {
+        P = L = Vec3::Zero();
+        for (size_t i = 0; i < nn; ++i) {
+            const Vec3 pos(r.fe.x[3 * i], r.fe.x[3 * i + 1], r.fe.x[3 * i + 2]), v(r.fe.v[3 * i], r.fe.v[3 * i + 1], r.fe.v[3 * i + 2]);
+            P += r.model.fe.mass[i] * v;
+            L += r.model.fe.mass[i] * pos.cross(v);
+        }
+    };
+    Vec3 P0, L0, P, L;
+    moments(P0, L0);
+    Outcome out;
+    const double m_cube = 1000 * 0.02 * 0.02 * 0.02;
+    for (long i = 0; i < std::llround(t_end / h) && !r.fe.failed; ++i) {
+        r.step();
+        double low = 1e9, top = -1e9;   // A's lowest and B's highest node
+        for (size_t q = 0; q < nn; ++q) (q < half ? low : top) = q < half ? std::min(low, r.fe.x[3 * q + 2]) : std::max(top, r.fe.x[3 * q + 2]);
+        out.deepest = std::max(out.deepest, top - low);
+        moments(P, L);
+        out.dP = std::max(out.dP, (P - P0).norm() / (m_cube * v0));
+        out.dL = std::max(out.dL, (L - L0).norm() / (m_cube * v0 * 0.02));
+    }
+    for (size_t q = 0; q < nn; ++q) (q < half ? out.va : out.vb) += r.model.fe.mass[q] * r.fe.v[3 * q + 2] / m_cube;
+    const fe::FeEnergies e = fe::energies(r.model.fe, r.fe);
+    out.energy = (e.kinetic + e.internal + e.hourglass) / (0.5 * m_cube * (v0 * v0 + x.vx * x.vx)) - 1;
+    return out;
+}
+
+}  // namespace
+
 // Edge to edge: cube A falls at v0 = 1 m/s onto cube B at rest, edge across edge. No node of
 // either meets a face of the other (the crossing is mid-element: n = 3), so node to segment
 // sees nothing until the cubes are a third of an element into each other, and with one
@@ -911,40 +962,12 @@ std::string crossed_cubes_deck(int n, double gap, double k, bool edges, double t
 // deepest crossing is the two groups' within 5 % (taken twice, the spring doubles: 1 / sqrt(2)).
 TEST(ContactFeFe, EdgesCrossingWhereNoNodeMeetsAFacePushApart) {
     const double v0 = 1, k = 6.3e3, h = 1e-5, t_end = 6e-3, gap = 2e-4;
-    struct Outcome {
-        double deepest = 0, dP = 0, dL = 0, va = 0, vb = 0, energy = 0;
-    };
-    auto run = [&](bool edges, bool self) {
-        occ_test::HybridRun r(model_of(crossed_cubes_deck(3, gap, k, edges, t_end, h, self), "crossed_cubes"));
-        const size_t nn = r.model.fe.node_ids.size(), half = nn / 2;
-        for (size_t i = 0; i < half; ++i) r.fe.v[3 * i + 2] = -v0;   // cube A falls
-        auto moments = [&](Vec3& P, Vec3& L) {
-            P = L = Vec3::Zero();
-            for (size_t i = 0; i < nn; ++i) {
-                const Vec3 x(r.fe.x[3 * i], r.fe.x[3 * i + 1], r.fe.x[3 * i + 2]), v(r.fe.v[3 * i], r.fe.v[3 * i + 1], r.fe.v[3 * i + 2]);
-                P += r.model.fe.mass[i] * v;
-                L += r.model.fe.mass[i] * x.cross(v);
-            }
-        };
-        Vec3 P0, L0, P, L;
-        moments(P0, L0);
-        Outcome out;
-        const double m_cube = 1000 * 0.02 * 0.02 * 0.02;
-        for (long i = 0; i < std::llround(t_end / h) && !r.fe.failed; ++i) {
-            r.step();
-            double low = 1e9, top = -1e9;   // A's lowest and B's highest node
-            for (size_t q = 0; q < nn; ++q) (q < half ? low : top) = q < half ? std::min(low, r.fe.x[3 * q + 2]) : std::max(top, r.fe.x[3 * q + 2]);
-            out.deepest = std::max(out.deepest, top - low);
-            moments(P, L);
-            out.dP = std::max(out.dP, (P - P0).norm() / (m_cube * v0));
-            out.dL = std::max(out.dL, (L - L0).norm() / (m_cube * v0 * 0.02));
-        }
-        for (size_t q = 0; q < nn; ++q) (q < half ? out.va : out.vb) += r.model.fe.mass[q] * r.fe.v[3 * q + 2] / m_cube;
-        const fe::FeEnergies e = fe::energies(r.model.fe, r.fe);
-        out.energy = (e.kinetic + e.internal + e.hourglass) / (0.5 * m_cube * v0 * v0) - 1;
-        return out;
-    };
-    const Outcome on = run(true, false), off = run(false, false), self = run(true, true);
+    Crossing x;
+    const Outcome on = run_crossed(x, v0, k, h, t_end, gap);
+    x.edges = false;
+    const Outcome off = run_crossed(x, v0, k, h, t_end, gap);
+    x.edges = x.self = true;
+    const Outcome self = run_crossed(x, v0, k, h, t_end, gap);
     const double mu = 0.5 * 1000 * 0.02 * 0.02 * 0.02, rigid = v0 * std::sqrt(mu / k);
     EXPECT_GT(off.deepest, 3e-3) << "without EDGE_TO_EDGE the edges were still stopped: the test shows nothing";
     EXPECT_LT(on.deepest, 1.5 * rigid) << "the edges crossed by " << on.deepest << " m; the contact spring's " << rigid << " m";
@@ -1120,4 +1143,38 @@ TEST(ContactFeFe, ANodePastAShellsMidSurfaceIsPushedBackToItsSide) {
     EXPECT_GT(pz / m, 0.9 * v0) << "the cube was not sent back up (" << pz / m << " m/s)";
     EXPECT_LT(energy, 0.01);
     occ_test::record(occ_test::current_test(), "energy after the rebound vs before", energy, 0.01, "relative");
+}
+
+// The crossing slides along the edges: cube B turned about z and moved off the middles, so the
+// master edge the crossing sits on changes during the contact; and cube A sliding along its
+// own edge at 2 m/s, so the slave edge changes. The crossing is handed on from edge to edge:
+// - the edges hold the cubes: shallower than node to segment alone, which catches them only
+//   once nodes meet faces (measured 1.3 against 4.3 mm, 1.0 against 3.4 mm);
+// - momentum and angular momentum exact;
+// - the energy: before the hand-on a crossing that left its edges was dropped already deep, and
+//   a node contact caught the cubes deep inside each other: +101 % (turned case). With it,
+//   +1.9 % and -6.9 % (node to segment alone loses 4.4 % in the sliding case): near a slave
+//   node the node's contact and the edge's act together. The 1 % is not met by sliding
+//   crossings (open: docs/theory-contact.md section 6); the bound here, 10 %, is what says the
+//   crossing is never lost.
+TEST(ContactFeFe, AnEdgeCrossingSlidingAlongTheEdgesIsHandedOn) {
+    const double v0 = 1, k = 6.3e3, h = 1e-5, t_end = 8e-3, gap = 2e-4;
+    Crossing turned;
+    turned.psi = 0.5, turned.ox = 0.004, turned.oy = -0.003;
+    Crossing sliding;
+    sliding.vx = -2;
+    double worst = 0;
+    for (const Crossing& x : {turned, sliding}) {
+        const Outcome on = run_crossed(x, v0, k, h, t_end, gap);
+        Crossing no_edges = x;
+        no_edges.edges = false;
+        const Outcome off = run_crossed(no_edges, v0, k, h, t_end, gap);
+        const std::string what = "psi " + std::to_string(x.psi) + ", vx " + std::to_string(x.vx);
+        EXPECT_LT(on.deepest, 0.5 * off.deepest) << what;
+        EXPECT_LT(std::abs(on.energy), 0.1) << what;
+        EXPECT_LT(on.dP, 1e-12) << what;
+        EXPECT_LT(on.dL, 1e-10) << what;
+        worst = std::max(worst, std::abs(on.energy));
+    }
+    occ_test::record(occ_test::current_test(), "energy after vs before (sliding crossings; open: 1 % not met)", worst, 0.1, "relative");
 }

@@ -5,6 +5,7 @@
 // momentum and never make any. Each tolerance is argued next to it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -561,4 +562,30 @@ TEST(ContactMb, CylinderAndEllipsoidCollidingKeepMomentumAngularMomentumAndEnerg
     const char* cylinder =
         R"(<SURFACE.CYLINDER NAME="EA" RADIUS="0.05" LENGTH="0.16" CHAR="ell_chr"><CRDSYS_OBJECT_1.MB BODY="A"/></SURFACE.CYLINDER>)";
     expect_conserved(collide(cylinder, kEllipsoidB, 0.5, "cylinder_ellipsoid"));
+}
+
+// A GROUP_MB on both sides (a model's surfaces against each other) holding one cylinder makes its
+// pairs with the others; the cylinder against itself is the same surface (left out), and two
+// cylinders met inside groups are left out with a warning, not a refused contact (named as the
+// contact's two sides they are an error: tests/malformed/contact_two_cylinders.xml).
+TEST(ContactMb, GroupsWithCylindersPairThemWithTheOthers) {
+    auto deck = [](bool second_cylinder) {
+        std::string d = head(0.01, 1e-5) + occ::solver::testing::linear("ell_load", 1e5);
+        d += "  <CHARACTERISTIC.CONTACT NAME=\"ell_chr\" LOAD_FUNC=\"ell_load\"/>\n  <SYSTEM.MODEL NAME=\"S\">\n";
+        for (const char* b : {"A", "B", "C"})
+            d += std::string("    <BODY.RIGID NAME=\"") + b + "\" MASS=\"1\" INERTIA=\"0.002 0.002 0.002 0 0 0\"/>\n" +
+                 "    <JOINT.FREE NAME=\"J" + b + "\"><CRDSYS_OBJECT_2.MB BODY=\"" + b + "\"/></JOINT.FREE>\n";
+        d += "    <SURFACE.ELLIPSOID NAME=\"EA\" SEMI_AXIS=\"0.1 0.06 0.05\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"A\"/></SURFACE.ELLIPSOID>\n"
+             "    <SURFACE.CYLINDER NAME=\"CB\" RADIUS=\"0.05\" LENGTH=\"0.2\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"B\"/></SURFACE.CYLINDER>\n";
+        if (second_cylinder)
+            d += "    <SURFACE.CYLINDER NAME=\"CC\" RADIUS=\"0.02\" LENGTH=\"0.1\" CHAR=\"ell_chr\"><CRDSYS_OBJECT_1.MB BODY=\"C\"/></SURFACE.CYLINDER>\n";
+        d += std::string("    <GROUP_MB NAME=\"All\" SURFACE_LIST=\"EA CB") + (second_cylinder ? " CC" : "") + "\"/>\n  </SYSTEM.MODEL>\n";
+        return d + "  <CONTACT.MB_MB NAME=\"Self\" MASTER_SURFACE=\"/S/All\" SLAVE_SURFACE=\"/S/All\"/>\n";
+    };
+    const Model one = model_of(deck(false), "group_cylinder");
+    EXPECT_EQ(one.contacts[0].pairs.size(), 1u);
+    const Model two = model_of(deck(true), "group_cylinders");
+    EXPECT_EQ(two.contacts[0].pairs.size(), 2u) << "EA with CB and with CC; CB with CC left out";
+    EXPECT_TRUE(std::any_of(two.warnings.begin(), two.warnings.end(),
+                            [](const std::string& w) { return w.find("both cylinders") != std::string::npos; }));
 }
