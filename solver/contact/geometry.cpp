@@ -174,6 +174,15 @@ struct Pair {
 }  // namespace
 
 namespace {
+// The unit normal n and the area |e1 x e2| of the parallelogram on e1, e2; false when it is degenerate.
+bool plane_normal(const Vec3& e1, const Vec3& e2, Vec3& n, double& area) {
+    const Vec3 m = e1.cross(e2);
+    area = m.norm();
+    if (!(area > 0)) return false;
+    n = m / area;
+    return true;
+}
+
 // Whether p1 + q lies in the parallelogram p1 + s e1 + t e2, s, t in [0, 1] (n its unit normal,
 // area |e1 x e2|): the coordinates from the dual basis (e2 x n, n x e1) / area.
 bool in_parallelogram(const Vec3& q, const Vec3& e1, const Vec3& e2, const Vec3& n, double area) {
@@ -199,10 +208,9 @@ double support_hessian(const Cylinder& c, const Vec3& d, Vec3& x, Mat3& H) { ret
 ContactPoint ellipsoid_plane(const Vec3& c, const Mat3& R, const Ellipsoid& e, const Vec3& p1, const Vec3& e1,
                              const Vec3& e2) {
     ContactPoint cp;
-    const Vec3 m = e1.cross(e2);
-    const double area = m.norm();
-    if (!(area > 0)) return cp;
-    const Vec3 n = m / area;
+    Vec3 n;
+    double area;
+    if (!plane_normal(e1, e2, n, area)) return cp;
     Vec3 x;
     const double h = evaluate(e, -(R.transpose() * n), &x, nullptr);   // h_E(-n) = h_E(n): symmetric body
     cp.normal = n;
@@ -392,10 +400,9 @@ Vec3 off_ridge(const CylinderPair& P, const Vec3& d, bool end) {
 ContactPoint cylinder_plane(const Vec3& c, const Mat3& R, const Cylinder& cyl, const Vec3& p1, const Vec3& e1,
                             const Vec3& e2) {
     ContactPoint cp;
-    const Vec3 m = e1.cross(e2);
-    const double area = m.norm();
-    if (!(area > 0)) return cp;
-    const Vec3 n = m / area;
+    Vec3 n;
+    double area;
+    if (!plane_normal(e1, e2, n, area)) return cp;
     const double h = support(cyl, R.transpose() * n);   // h_C(-n) = h_C(n): symmetric body
     const double w0 = -n.dot(c - p1);                    // the centre's depth below the plane
     cp.normal = n;

@@ -102,6 +102,22 @@ Drop drop_and_rebound(ContactStepper& s, double r, double h0, double dt) {
     return d;
 }
 
+// The closed form of a drop from h0 above touching onto a linear characteristic k (unloading
+// slope k_u with HYS_MODEL 2, 0: elastic), gravity acting throughout (the test below says how).
+struct Rebound {
+    double deepest = 0, height = 0;
+};
+Rebound rebound(double m, double k, double ku, double h0) {
+    Rebound r;
+    r.deepest = (m * kG + std::sqrt(m * kG * m * kG + 2 * k * m * kG * h0)) / k;
+    r.height = h0;
+    if (ku > 0) {
+        const double d = r.deepest, ds = d - k * d / ku;
+        r.height = ((k * d) * (k * d) / (2 * ku) - m * kG * (d - ds)) / (m * kG) - ds;
+    }
+    return r;
+}
+
 }  // namespace
 
 // Dropped from h0 = 0.1 m above touching onto a linear characteristic k = 1e5 N/m. Closed form
@@ -119,12 +135,8 @@ TEST(ContactMb, BallDroppedOnAPlaneReboundsToTheHeightItsHysteresisLeaves) {
     double worst = 0;
     for (double ku : {0.0, 4e5}) {
         ContactStepper s(model_of(ball_deck(0.5, dt, r + h0, characteristic(k, ku), 0, -kG), "ball_drop"));
-        const double d = (m * kG + std::sqrt(m * kG * m * kG + 2 * k * m * kG * h0)) / k;
-        double expect = h0;
-        if (ku > 0) {
-            const double ds = d - k * d / ku;
-            expect = ((k * d) * (k * d) / (2 * ku) - m * kG * (d - ds)) / (m * kG) - ds;
-        }
+        const Rebound closed = rebound(m, k, ku, h0);
+        const double d = closed.deepest, expect = closed.height;
         const Drop drop = drop_and_rebound(s, r, h0, dt);
         const double deepest = drop.deepest, peak = drop.peak;
         ASSERT_TRUE(drop.bounced);
@@ -438,12 +450,8 @@ TEST(ContactMb, CylinderDroppedFlatOrOnItsEndFallsAsTheBallDoes) {
             ContactStepper s(model_of(ball_deck(0.5, dt, rest + h0, characteristic(k, ku), 0, -kG, "", 0.001,
                                                 kCylinderShell, upright ? kPi / 2 : 0),
                                       "cylinder_drop"));
-            const double d = (m * kG + std::sqrt(m * kG * m * kG + 2 * k * m * kG * h0)) / k;
-            double expect = h0;
-            if (ku > 0) {
-                const double ds = d - k * d / ku;
-                expect = ((k * d) * (k * d) / (2 * ku) - m * kG * (d - ds)) / (m * kG) - ds;
-            }
+            const Rebound closed = rebound(m, k, ku, h0);
+            const double d = closed.deepest, expect = closed.height;
             const Drop drop = drop_and_rebound(s, rest, h0, dt);
             ASSERT_TRUE(drop.bounced);
             const std::string what = std::string(upright ? "on its end" : "lying flat") + ", k_u " + std::to_string(ku);
