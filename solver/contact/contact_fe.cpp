@@ -112,11 +112,14 @@ NodeHit node_hit(const Placed& M, const Vec3& x, double r, const Vec3& guess) {
     return h;
 }
 
-// The slot's state at the first evaluation, from INITIAL_TYPE.
+// The slot's state at the first evaluation, from INITIAL_TYPE. In self contact an initial
+// penetration is left alone as IGNORE would (unless REMOVE): a node of a thin or sheared part
+// lies behind its own part's other faces, through its own material, which no contact should
+// push (an unsheared 2 mm plate in self contact at rest was thrown at 16 m/s).
 void start_slot(const Contact& C, const NodeHit& h, NodeSlot& slot) {
     slot.guess = h.normal;
     if (!(h.depth > 0)) return;
-    if (!h.inside || C.initial == InitialPenetration::Ignore) {
+    if (!h.inside || C.initial == InitialPenetration::Ignore || (C.self && C.initial == InitialPenetration::None)) {
         slot.state = kBehind;
         return;
     }
@@ -833,6 +836,12 @@ void fe_contact_reactions(ContactState& cs, double h) {
     }
 }
 
+namespace {
+const char* initial_name(InitialPenetration i) {
+    return i == InitialPenetration::Ignore ? "IGNORE" : i == InitialPenetration::Remove ? "REMOVE" : "NONE";
+}
+}  // namespace
+
 std::string fe_contact_summary(const Model& model) {
     std::ostringstream o;
     mb::MbState st;
@@ -846,7 +855,36 @@ std::string fe_contact_summary(const Model& model) {
               << " node(s) of GROUP_FE \"" << S.name << "\" against " << M.segments.size() << " segment(s) of \"" << M.name
               << "\", " << (C.characteristic >= 0 ? model.characteristics[static_cast<size_t>(C.characteristic)].name
                                                    : std::string("penalty from the elements"))
-              << "\n";
+              << ", INITIAL_TYPE " << initial_name(C.initial);
+            // the slave nodes that start inside a master segment (a solid's face: behind it within
+            // the search's capture depth; a shell: within the two half thicknesses of its mid-surface)
+            SurfaceMesh mesh;
+            mesh.segments = M.segments;
+            BucketSearch search;
+            search.init(mesh, S.nodes, C.self, SearchParams{}, model.fe.x0.data());
+            const double capture = search.params().depth;
+            int count = 0;
+            double deepest = 0;
+            for (size_t j = 0; j < S.nodes.size(); ++j) {
+                const Vec3 x(model.fe.x0[3 * static_cast<size_t>(S.nodes[j])], model.fe.x0[3 * static_cast<size_t>(S.nodes[j]) + 1],
+                             model.fe.x0[3 * static_cast<size_t>(S.nodes[j]) + 2]);
+                double depth = 0;
+                for (const std::int32_t si : search.candidates(static_cast<int>(j))) {
+                    const SegmentHit hit = node_segment(model.fe.x0.data(), M.segments[static_cast<size_t>(si)], x);
+                    if (!hit.inside) continue;
+                    const double t = M.segment_half_thickness[static_cast<size_t>(si)], r = S.half_thickness[j] + t;
+                    const double d = t > 0 ? r - std::abs(hit.gap) : -hit.gap;
+                    if (d > 0 && d <= capture + r) depth = std::max(depth, d);
+                }
+                if (depth > 0) ++count, deepest = std::max(deepest, depth);
+            }
+            if (count > 0) {
+                char b[160];
+                std::snprintf(b, sizeof b, "; %d node(s) start penetrating, the deepest by %.4g m%s", count, deepest,
+                              C.self && C.initial == InitialPenetration::None ? " (self contact: left alone until they separate)" : "");
+                o << b;
+            }
+            o << "\n";
             continue;
         }
         if (C.kind != ContactKind::MbFe) continue;
@@ -859,9 +897,7 @@ std::string fe_contact_summary(const Model& model) {
           << S.segments.size() << " segment(s)) against " << C.pairs.size() << " surface(s)";
         if (C.friction_function >= 0) o << ", friction FRIC_FUNC";
         else if (C.friction > 0) o << ", friction " << C.friction;
-        o << ", INITIAL_TYPE "
-          << (C.initial == InitialPenetration::Ignore ? "IGNORE" : C.initial == InitialPenetration::Remove ? "REMOVE" : "NONE")
-          << "\n";
+        o << ", INITIAL_TYPE " << initial_name(C.initial) << "\n";
         for (const ContactPair& p : C.pairs) {
             const Surface& M = model.surfaces[static_cast<size_t>(p.master)];
             const Placed P = place_at(model, nullptr, &st, M, 0);

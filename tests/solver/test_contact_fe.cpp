@@ -663,6 +663,9 @@ TEST(ContactFeFe, InitialPenetrationsFollowInitialType) {
         first[q] = r.cs.fe_resultant[0].z();
     }
     EXPECT_NEAR(first[0], 1e9 * 1e-3 * 0.04 * 0.04, 1e-6 * 1.6e3) << "NONE";
+    // `occusim check` reports them: all 25 upper nodes, 1 mm deep (2 mm of half thicknesses, 1 mm apart)
+    const std::string summary = contact::contact_summary(model_of(overlapping_sheets("IGNORE"), "initial_check"));
+    EXPECT_NE(summary.find("INITIAL_TYPE IGNORE; 25 node(s) start penetrating, the deepest by 0.001 m"), std::string::npos) << summary;
     EXPECT_EQ(first[1], 0.0) << "IGNORE";
     EXPECT_EQ(first[2], 0.0) << "REMOVE";
     occ_test::record(occ_test::current_test(), "NONE: initial force vs the characteristic's (N)",
@@ -1177,4 +1180,80 @@ TEST(ContactFeFe, AnEdgeCrossingSlidingAlongTheEdgesIsHandedOn) {
         worst = std::max(worst, std::abs(on.energy));
     }
     occ_test::record(occ_test::current_test(), "energy after vs before (sliding crossings; open: 1 % not met)", worst, 0.1, "relative");
+}
+
+// Self contact of a thin part: a 40 x 40 x 2 mm plate of 4 x 4 x 1 hexahedra in contact with
+// itself, at rest, no load. Each node of one face lies 2 mm behind the other face, through the
+// plate's own material, within the search's capture depth (half a 10 mm segment): an initial
+// penetration that no contact should push. In self contact INITIAL_TYPE NONE leaves it alone,
+// so the plate stays at rest (every node below 1e-9 m/s after 1 ms; found by review: the plate
+// was thrown at 16 m/s).
+TEST(ContactFeFe, AThinPartInSelfContactStaysAtRest) {
+    const fe::BoxMesh plate = fe::box_mesh(4, 4, 1, {0.04, 0.04, 0.002});
+    std::ostringstream o;
+    o << "  <CONTROL_ANALYSIS.TIME TIME_END=\"1e-3\" TIME_STEP=\"1e-5\" INT_MTH=\"EULER\"/>\n"
+      << occ::solver::testing::function("stress", "0 0\n1 1e9\n")
+      << "  <CHARACTERISTIC.CONTACT NAME=\"chr\" CONTACT_MODEL=\"STRESS\" LOAD_FUNC=\"stress\"/>\n"
+      << "  <SYSTEM.MODEL NAME=\"S\">\n    <FE_MODEL NAME=\"F\">\n" << occ_test::box_tables(plate)
+      << "      <MATERIAL.ISOLIN NAME=\"Foam\" DENSITY=\"100\" E=\"1e6\" NU=\"0.3\"/>\n      <PROPERTY.SOLID8 NAME=\"Prp\"/>\n"
+      << "      <PART ID=\"1\" NAME=\"Plate\" MATERIAL=\"Foam\" PROPERTY=\"Prp\"/>\n      <GROUP_FE NAME=\"Plate_grp\" PART_LIST=\"Plate\"/>\n"
+      << "    </FE_MODEL>\n  </SYSTEM.MODEL>\n"
+      << "  <CONTACT.FE_FE NAME=\"Self\" MASTER_SURFACE=\"/S/F/Plate_grp\" SLAVE_SURFACE=\"/S/F/Plate_grp\" EDGE_TO_EDGE=\"ON\">"
+         "<CONTACT_FORCE.CHAR CHAR=\"chr\"/></CONTACT.FE_FE>\n";
+    occ_test::HybridRun r(model_of(o.str(), "thin_self"));
+    double fastest = 0;
+    for (int i = 0; i < 100 && !r.fe.failed; ++i) {
+        r.step();
+        for (const double v : r.fe.v) fastest = std::max(fastest, std::abs(v));
+    }
+    EXPECT_LT(fastest, 1e-9) << "the plate at rest moved at " << fastest << " m/s";
+}
+
+// A NULL-material mesh supported on a body is that body's contact surface (the source's way to
+// give a rigid body an accurate shape): the sheet of cube_on_sheet_deck made NULL (massless,
+// no stiffness) and carried by a free 10 g body (its centre of gravity under the cube's, so it
+// is struck square and does not turn), struck by the 8 g rubber cube at 1 m/s. The
+// contact's reactions on the supported nodes reach the body through the supports, so once the
+// cube has left, cube + body hold the impact's momentum (the supports' extrapolated loads add up
+// to the reactions' impulse when the contact starts and ends at zero: round-off, 1e-9 of it),
+// the body moves off downwards (a rigid elastic pair: 2 m_c / (m_c + m_b) v0 = 0.89 m/s; less
+// here, as the cube keeps some of the energy ringing: bound half the plastic pair's speed) and
+// the two part, the cube left slower than the body.
+TEST(ContactFeFe, ANullMeshOnAFreeBodyIsItsContactSurface) {
+    const double v0 = 1, m_body = 0.01;
+    std::string deck = cube_on_sheet_deck(0.002, 1e9, 0);
+    auto replace = [&](const std::string& from, const std::string& to) {
+        const auto at = deck.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        deck.replace(at, from.size(), to);
+    };
+    replace("TIME_END=\"0.004\" TIME_STEP=\"2e-6\"", "TIME_END=\"0.01\" TIME_STEP=\"2e-6\"");
+    replace("<BODY.RIGID NAME=\"Ground\" MASS=\"1\" INERTIA=\"1 1 1 0 0 0\"/>",
+            "<BODY.RIGID NAME=\"Ground\" MASS=\"" + std::to_string(m_body) +
+                "\" CENTRE_OF_GRAVITY=\"0.015 0.015 0\" INERTIA=\"1e-6 1e-6 1e-6 0 0 0\"/>");   // under the cube's centre
+    replace("<JOINT.BRAC NAME=\"Fix\"><CRDSYS_OBJECT_2.MB BODY=\"Ground\"/></JOINT.BRAC>",
+            "<JOINT.FREE NAME=\"Fix\"><CRDSYS_OBJECT_2.MB BODY=\"Ground\"/></JOINT.FREE>");
+    replace("<MATERIAL.ISOLIN NAME=\"Steel\" DENSITY=\"7800\" E=\"2.1e11\" NU=\"0.3\"/>", "<MATERIAL.NULL NAME=\"Steel\"/>");
+    occ_test::HybridRun r(model_of(deck, "null_sheet"));
+    const int nc = fe::box_mesh(4, 4, 4, {0.02, 0.02, 0.02}).node_count();
+    double m_cube = 0;
+    for (int i = 0; i < nc; ++i) {
+        r.fe.v[3 * static_cast<size_t>(i) + 2] = -v0;
+        m_cube += r.model.fe.mass[static_cast<size_t>(i)];
+    }
+    double touched = 0;
+    for (int i = 0; i < 5000 && !r.fe.failed; ++i) {
+        r.step();
+        touched = std::max(touched, r.cs.fe_resultant[0].norm());
+    }
+    ASSERT_GT(touched, 0) << "the cube never touched the NULL sheet";
+    ASSERT_EQ(r.cs.fe_resultant[0].norm(), 0) << "still in contact at the end";
+    double pc = 0;
+    for (int i = 0; i < nc; ++i) pc += r.model.fe.mass[static_cast<size_t>(i)] * r.fe.v[3 * static_cast<size_t>(i) + 2];
+    const double pb = m_body * r.mb.body_vel[0].z(), p0 = -m_cube * v0;
+    const double err = std::abs(pc + pb - p0) / std::abs(p0);
+    EXPECT_LT(err, 1e-9) << "cube " << pc << ", body " << pb << " kg m/s; impact " << p0;
+    EXPECT_LT(r.mb.body_vel[0].z(), -0.5 * m_cube * v0 / (m_cube + m_body)) << "the body hardly moved";
+    EXPECT_GT(pc / m_cube, r.mb.body_vel[0].z()) << "the cube follows the body faster than it: they have not parted";
+    occ_test::record(occ_test::current_test(), "momentum of cube + body after the impact vs before", err, 1e-9, "relative");
 }
