@@ -88,6 +88,7 @@ struct ContactState {
     std::vector<BucketSearch> fe_edge_search;
     std::vector<double> fe_edge_mid;             // scratch: the slave edges' midpoints (3 per edge)
     std::vector<std::int32_t> fe_edge_prev;      // scratch: each slave edge's master edge at the cycle's start (-1 none)
+    std::vector<Vec3> fe_edge_prev_guess;        // ... and its push's side then
     std::vector<Vec3> fe_node_normal;            // scratch: the slave surface's node normals
     std::vector<double> fe_node_k, fe_node_c, fe_node_dt, fe_node_m;   // per FE node: its contact springs summed over
                                                  // the cycle, its elements' step, its mass (the step bound)

@@ -188,6 +188,7 @@ double tangent(const Characteristic& c, double d) {
 // tangent k, damping c.
 double node_step(double m, double dt_e, double k, double c) {
     const double omega = std::sqrt(4 / (dt_e * dt_e) + k / m);
+    if (!(omega > 0)) return c > 0 ? 2 * m / c : std::numeric_limits<double>::infinity();   // a damper alone: its limit
     const double zeta = c / (2 * m * omega);
     return 2 / omega * (std::sqrt(1 + zeta * zeta) - zeta);
 }
@@ -241,7 +242,8 @@ Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, do
         Fn += kPenaltyScale * m / (dt_e * dt_e) * delta;   // the element's own stiffness (contact_fe.hpp)
     }
     spring = Spring{};
-    if (free && m > 0 && std::isfinite(dt_e)) node_spring(model, C, ci, A, m, dt_e, delta, spring.k, spring.c);
+    // (a bare node, on no element, has no step of its own: its characteristic's spring still bounds it)
+    if (free && m > 0 && (ci >= 0 || std::isfinite(dt_e))) node_spring(model, C, ci, A, m, dt_e, delta, spring.k, spring.c);
     if (!(Fn > 0)) return Vec3::Zero();   // never pulls
     Vec3 F = Fn * n;
     const Vec3 vt = v_rel - vn * n;
@@ -277,25 +279,27 @@ void push_force(fe::FeState& fe, ContactState& cs, std::int32_t n, const Vec3& F
 
 // A segment's area vector: twice its area along its outward normal ((x2 - x0) x (x3 - x1) for a
 // quadrilateral, exact when flat; (x1 - x0) x (x2 - x0) for a triangle).
-Vec3 segment_area_vector(const fe::FeState& fe, const std::array<std::int32_t, 4>& g) {
-    return g[3] < 0 ? Vec3((node_x(fe, g[1]) - node_x(fe, g[0])).cross(node_x(fe, g[2]) - node_x(fe, g[0])))
-                    : Vec3((node_x(fe, g[2]) - node_x(fe, g[0])).cross(node_x(fe, g[3]) - node_x(fe, g[1])));
+Vec3 segment_area_vector(const double* x, const std::array<std::int32_t, 4>& g) {
+    auto X = [x](std::int32_t n) { return Vec3(x[3 * static_cast<size_t>(n)], x[3 * static_cast<size_t>(n) + 1], x[3 * static_cast<size_t>(n) + 2]); };
+    return g[3] < 0 ? Vec3((X(g[1]) - X(g[0])).cross(X(g[2]) - X(g[0]))) : Vec3((X(g[2]) - X(g[0])).cross(X(g[3]) - X(g[1])));
 }
+Vec3 segment_area_vector(const fe::FeState& fe, const std::array<std::int32_t, 4>& g) { return segment_area_vector(fe.x.data(), g); }
 
 // The slave surface's node area vectors at this cycle, cs.fe_node_normal[j]: the sum over node
 // j's segments of its share of their area along their outward normal. A pressure p pushing
 // the node along n gives it the force p |n . A_j|: the area of its faces that n presses on (a
 // block's edge node pressed on its bottom face carries that face's share, not its side
 // faces'). Its direction is the node's outward normal (the facing test of FE_FE).
-void node_area_vectors(const fe::FeState& fe, const FeSurface& S, ContactState& cs) {
-    std::fill(cs.fe_node_normal.begin(), cs.fe_node_normal.begin() + static_cast<std::ptrdiff_t>(S.nodes.size()), Vec3::Zero());
+void node_area_vectors(const double* x, const FeSurface& S, std::vector<Vec3>& out) {
+    std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(S.nodes.size()), Vec3::Zero());
     for (size_t si = 0; si < S.segments.size(); ++si) {
         const int k = S.segments[si][3] < 0 ? 3 : 4;
-        const Vec3 a = segment_area_vector(fe, S.segments[si]) / (2.0 * k);   // |a| is twice the area
+        const Vec3 a = segment_area_vector(x, S.segments[si]) / (2.0 * k);   // |a| is twice the area
         for (const std::int32_t sl : S.segment_slots[si])
-            if (sl >= 0) cs.fe_node_normal[static_cast<size_t>(sl)] += a;
+            if (sl >= 0) out[static_cast<size_t>(sl)] += a;
     }
 }
+void node_area_vectors(const fe::FeState& fe, const FeSurface& S, ContactState& cs) { node_area_vectors(fe.x.data(), S, cs.fe_node_normal); }
 
 // The smallest current stable step of a master segment's element.
 double segment_step(const Model& model, const fe::FeState& fe, const FeSurface& M, size_t si) {
@@ -506,7 +510,11 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
     Vec3& resultant = cs.fe_resultant[ci];
     NodeSlot* slots = cs.fe_edge_slots.data() + cs.fe_edge_first[ci];
     std::int32_t* prev = cs.fe_edge_prev.data();
-    for (size_t k = 0; k < S.edges.size(); ++k) prev[k] = slots[k].state == kTouching ? slots[k].segment : -1;
+    Vec3* prev_side = cs.fe_edge_prev_guess.data();   // their push's side then (a slot updated earlier this cycle has lost it)
+    for (size_t k = 0; k < S.edges.size(); ++k) {
+        prev[k] = slots[k].state == kTouching ? slots[k].segment : -1;
+        prev_side[k] = slots[k].guess;
+    }
     auto next_to = [&M](std::int32_t e1, std::int32_t e2) {   // master edges sharing a node (or one edge)
         const auto& a = M.edges[static_cast<size_t>(e1)];
         const auto& b = M.edges[static_cast<size_t>(e2)];
@@ -528,7 +536,7 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
             if (touching) return next_to(me, slot.segment) ? &slot.guess : nullptr;
             for (std::int32_t i = S.edge_first[k]; i < S.edge_first[k + 1]; ++i) {
                 const auto k2 = static_cast<size_t>(S.edge_neighbours[static_cast<size_t>(i)]);
-                if (prev[k2] >= 0 && next_to(me, prev[k2])) return &slots[k2].guess;
+                if (prev[k2] >= 0 && next_to(me, prev[k2]) && !prev_side[k2].isZero(0)) return &prev_side[k2];
             }
             return nullptr;
         };
@@ -606,6 +614,21 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
     }
 }
 
+// The FE_FE search's parameters: the automatic ones, the capture depth and the cell widened by
+// the contact's thickness (a node is seen before it reaches the shells' faces, else a thick
+// shell would be met already penetrated and passed through).
+SearchParams widened_search(const FeSurface& S, const FeSurface& M, const SurfaceMesh& mesh, const double* x, bool self) {
+    const double r = *std::max_element(S.half_thickness.begin(), S.half_thickness.end()) +
+                     (M.segment_half_thickness.empty() ? 0.0
+                                                       : *std::max_element(M.segment_half_thickness.begin(), M.segment_half_thickness.end()));
+    BucketSearch probe;
+    probe.init(mesh, S.nodes, self, SearchParams{}, x);
+    SearchParams p = probe.params();
+    p.depth += r;
+    p.cell += 2 * r;
+    return p;
+}
+
 }  // namespace
 
 void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactState& cs) {
@@ -639,18 +662,8 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
             SurfaceMesh mesh;
             mesh.segments = M.segments;
             mesh.nodes = M.nodes;
-            const double r = *std::max_element(S.half_thickness.begin(), S.half_thickness.end()) +
-                             (M.segment_half_thickness.empty() ? 0.0
-                                                               : *std::max_element(M.segment_half_thickness.begin(),
-                                                                                   M.segment_half_thickness.end()));
             BucketSearch& search = cs.fe_search[ci];
-            search.init(mesh, S.nodes, C.self, SearchParams{}, fe.x.data());
-            if (r > 0) {
-                SearchParams p = search.params();
-                p.depth += r;
-                p.cell += 2 * r;
-                search.init(mesh, S.nodes, C.self, p, fe.x.data());
-            }
+            search.init(mesh, S.nodes, C.self, widened_search(S, M, mesh, fe.x.data(), C.self), fe.x.data());
             if (C.edge_to_edge) {
                 // the master's edges as segments (a, b, b), the slave's edges by their midpoints,
                 // the capture reaching half the longest slave edge further
@@ -679,10 +692,13 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
             for (size_t j = 0; j < S.nodes.size(); ++j) {
                 const auto n = static_cast<size_t>(S.nodes[j]);
                 const double m = std::min(model.fe.mass[n], m_master), dt_own = node_element_step(model, fe, S, j);
-                if (fe.prescribed[n] || !(m > 0) || !std::isfinite(dt_own)) continue;   // it does not integrate
+                if (fe.prescribed[n] || !(m > 0)) continue;                                   // it does not integrate
+                if (pair.characteristic < 0 && !std::isfinite(std::min(dt_own, dt_master))) continue;   // no penalty
                 double k, c;
                 node_spring(model, C, pair.characteristic, S.area[j], m, std::min(dt_own, dt_master), 0.0, k, c);
+                // the slave node on its own elements, and the free master nodes on theirs under the same spring
                 bound = std::min(bound, node_step(m, dt_own, k, c));
+                if (std::isfinite(dt_master)) bound = std::min(bound, node_step(m, dt_master, k, c));
             }
     }
 }
@@ -730,6 +746,7 @@ void init_fe_contacts(const Model& model, ContactState& cs) {
     cs.fe_edge_search.assign(nc, BucketSearch{});
     cs.fe_edge_mid.assign(3 * edges_max, 0.0);
     cs.fe_edge_prev.assign(edges_max, -1);
+    cs.fe_edge_prev_guess.assign(edges_max, Vec3::Zero());
     cs.fe_contact_started.assign(nc, 0);
     cs.fe_search.assign(nc, BucketSearch{});
     cs.fe_node_normal.assign(surface_max, Vec3::Zero());
@@ -856,27 +873,35 @@ std::string fe_contact_summary(const Model& model) {
               << "\", " << (C.characteristic >= 0 ? model.characteristics[static_cast<size_t>(C.characteristic)].name
                                                    : std::string("penalty from the elements"))
               << ", INITIAL_TYPE " << initial_name(C.initial);
-            // the slave nodes that start inside a master segment (a solid's face: behind it within
-            // the search's capture depth; a shell: within the two half thicknesses of its mid-surface)
+            // the slave nodes that start inside a master segment, chosen as the first evaluation
+            // chooses (fe_fe_forces): the least deep segment the node lies inside and faces, within
+            // the run's capture depth (a solid's face: behind it; a shell: within the thicknesses)
+            const double* x0 = model.fe.x0.data();
             SurfaceMesh mesh;
             mesh.segments = M.segments;
             BucketSearch search;
-            search.init(mesh, S.nodes, C.self, SearchParams{}, model.fe.x0.data());
+            search.init(mesh, S.nodes, C.self, widened_search(S, M, mesh, x0, C.self), x0);
             const double capture = search.params().depth;
+            std::vector<Vec3> normal(S.nodes.size());
+            node_area_vectors(x0, S, normal);
             int count = 0;
             double deepest = 0;
             for (size_t j = 0; j < S.nodes.size(); ++j) {
-                const Vec3 x(model.fe.x0[3 * static_cast<size_t>(S.nodes[j])], model.fe.x0[3 * static_cast<size_t>(S.nodes[j]) + 1],
-                             model.fe.x0[3 * static_cast<size_t>(S.nodes[j]) + 2]);
-                double depth = 0;
+                const auto n = static_cast<size_t>(S.nodes[j]);
+                const Vec3 x(x0[3 * n], x0[3 * n + 1], x0[3 * n + 2]);
+                double depth = std::numeric_limits<double>::infinity();
                 for (const std::int32_t si : search.candidates(static_cast<int>(j))) {
-                    const SegmentHit hit = node_segment(model.fe.x0.data(), M.segments[static_cast<size_t>(si)], x);
+                    const SegmentHit hit = node_segment(x0, M.segments[static_cast<size_t>(si)], x);
                     if (!hit.inside) continue;
                     const double t = M.segment_half_thickness[static_cast<size_t>(si)], r = S.half_thickness[j] + t;
-                    const double d = t > 0 ? r - std::abs(hit.gap) : -hit.gap;
-                    if (d > 0 && d <= capture + r) depth = std::max(depth, d);
+                    const bool back = t > 0 && hit.gap < 0;
+                    const Vec3 push = back ? Vec3(-hit.normal) : hit.normal;
+                    const double d = r - (back ? -hit.gap : hit.gap);
+                    if (!(d > 0) || d > capture + r) continue;
+                    if (!(S.half_thickness[j] > 0) && !normal[j].isZero(0) && !(normal[j].dot(push) < 0)) continue;   // faces it
+                    depth = std::min(depth, d);
                 }
-                if (depth > 0) ++count, deepest = std::max(deepest, depth);
+                if (std::isfinite(depth)) ++count, deepest = std::max(deepest, depth);
             }
             if (count > 0) {
                 char b[160];

@@ -728,6 +728,8 @@ private:
         if (r.keyword == "CONTACT.MB_FE") return contact_mb_fe(r, std::move(C));
         if (r.keyword == "CONTACT.FE_FE") return contact_fe_fe(r, std::move(C));
         const std::vector<int> master = contact_side(r, "MASTER_SURFACE"), slave = contact_side(r, "SLAVE_SURFACE");
+        // both sides named as surfaces (not GROUP_MBs): a pair that cannot be built is an error
+        const bool named = ix_.ref(r, "MASTER_SURFACE")->keyword != "GROUP_MB" && ix_.ref(r, "SLAVE_SURFACE")->keyword != "GROUP_MB";
         // The characteristic: the contact's own (CONTACT_FORCE.CHAR CHAR), else the master's
         // (CONTACT_TYPE MASTER, the default) or the slave's surface CHAR.
         const ContactForce f = contact_force_char(r);
@@ -750,7 +752,7 @@ private:
                                                   (planes ? "planes: no penetration is defined between two planes (give one side an ellipsoid)"
                                                           : "cylinders: contact between two cylinders is not built (give one of them as a "
                                                             "SURFACE.ELLIPSOID, DEGREE 4 or more for a squarer end)");
-                if (!unbuilt.empty() && master.size() == 1 && slave.size() == 1) ix_.fail(r, "SLAVE_SURFACE", unbuilt);
+                if (!unbuilt.empty() && named) ix_.fail(r, "SLAVE_SURFACE", unbuilt);
                 if (mi == si || M.body == S.body) {
                     const std::string why = mi == si ? "\"" + M.name + "\" is on both sides"
                                             : M.body < 0 ? "\"" + M.name + "\" and \"" + S.name + "\" are both fixed in the reference space"

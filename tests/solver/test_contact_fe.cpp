@@ -1066,7 +1066,7 @@ TEST(ContactMbFe, ColumnSettlesOntoItsFloorBeforeTheStart) {
 // 0 to round-off (1e-9 of m g), and the run's energy balance stays within 1e-6 J (nothing moves).
 TEST(ContactFeFe, OutputContactOfARestingBlockIsItsWeightInTheFile) {
     const double a = 0.02, rho = 200, g = 9.81, k_s = 1e8;
-    const fe::BoxMesh base = fe::box_mesh(2, 2, 1, {a, a, 0.01}, {-a / 2, -a / 2, -0.01});
+    const fe::BoxMesh base = fe::box_mesh(2, 2, 1, {a, a, 0.004}, {-a / 2, -a / 2, -0.004});   // thinner than the capture depth
     const fe::BoxMesh top = fe::box_mesh(2, 2, 2, {a, a, a}, {-a / 2, -a / 2, 0});
     const double node_mass_per_area = rho * a / 2 / 2, damping = 0.5 * 2 * std::sqrt(k_s * node_mass_per_area);
     std::ostringstream o;
@@ -1093,6 +1093,10 @@ TEST(ContactFeFe, OutputContactOfARestingBlockIsItsWeightInTheFile) {
       << "  <CONTACT.FE_FE NAME=\"Rest\" MASTER_SURFACE=\"/S/Blocks_fem/Base_grp\" SLAVE_SURFACE=\"/S/Blocks_fem/Top_grp\">\n"
       << "    <CONTACT_FORCE.CHAR CHAR=\"Rest_chr\"/>\n  </CONTACT.FE_FE>\n"
       << "  <OUTPUT_CONTACT NAME=\"rest_force\" CONTACT=\"Rest\"/>\n";
+    // `occusim check` sees no initial penetration: the block's nodes lie on the base's top face, and
+    // the base's bottom faces 4 mm below them (within the search's 5 mm capture) do not face them
+    const std::string summary = contact::contact_summary(model_of(o.str(), "resting_block_check"));
+    EXPECT_EQ(summary.find("start penetrating"), std::string::npos) << summary;
     const auto r = occ::solver::testing::run(model_of(o.str(), "resting_block"), "resting_block");
     ASSERT_TRUE(r.result.completed) << r.result.message;
     const double weight = rho * a * a * a * g;
