@@ -617,15 +617,11 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
 // The FE_FE search's parameters: the automatic ones, the capture depth and the cell widened by
 // the contact's thickness (a node is seen before it reaches the shells' faces, else a thick
 // shell would be met already penetrated and passed through).
-SearchParams widened_search(const FeSurface& S, const FeSurface& M, const SurfaceMesh& mesh, const double* x, bool self) {
-    const double r = *std::max_element(S.half_thickness.begin(), S.half_thickness.end()) +
-                     (M.segment_half_thickness.empty() ? 0.0
-                                                       : *std::max_element(M.segment_half_thickness.begin(), M.segment_half_thickness.end()));
-    BucketSearch probe;
-    probe.init(mesh, S.nodes, self, SearchParams{}, x);
-    SearchParams p = probe.params();
-    p.depth += r;
-    p.cell += 2 * r;
+SearchParams widened_search(const FeSurface& S, const FeSurface& M) {
+    SearchParams p;
+    p.reach = *std::max_element(S.half_thickness.begin(), S.half_thickness.end()) +
+              (M.segment_half_thickness.empty() ? 0.0
+                                                : *std::max_element(M.segment_half_thickness.begin(), M.segment_half_thickness.end()));
     return p;
 }
 
@@ -663,7 +659,7 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
             mesh.segments = M.segments;
             mesh.nodes = M.nodes;
             BucketSearch& search = cs.fe_search[ci];
-            search.init(mesh, S.nodes, C.self, widened_search(S, M, mesh, fe.x.data(), C.self), fe.x.data());
+            search.init(mesh, S.nodes, C.self, widened_search(S, M), fe.x.data());
             if (C.edge_to_edge) {
                 // the master's edges as segments (a, b, b), the slave's edges by their midpoints,
                 // the capture reaching half the longest slave edge further
@@ -678,10 +674,8 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
                     for (int i = 0; i < 3; ++i) cs.fe_edge_mid[3 * e + static_cast<size_t>(i)] = 0.5 * (pa[i] + pb[i]);
                 }
                 BucketSearch& es = cs.fe_edge_search[ci];
-                es.init(edges, ids, false, SearchParams{}, fe.x.data(), cs.fe_edge_mid.data());
-                SearchParams p = es.params();
-                p.depth += half;
-                p.cell += 2 * half;
+                SearchParams p;
+                p.reach = half;
                 es.init(edges, ids, false, p, fe.x.data(), cs.fe_edge_mid.data());
             }
         }
@@ -790,7 +784,11 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
             continue;
         }
         const size_t nn = S.nodes.size();
-        node_area_vectors(fe, S, cs);
+        // the nodes' pressed areas, for STRESS characteristics only (FORCE and the penalty act per node)
+        const bool stress = std::any_of(C.pairs.begin(), C.pairs.end(), [&](const ContactPair& p) {
+            return p.characteristic >= 0 && model.characteristics[static_cast<size_t>(p.characteristic)].stress;
+        });
+        if (stress) node_area_vectors(fe, S, cs);
         for (size_t k = 0; k < C.pairs.size(); ++k) {
             const ContactPair& pair = C.pairs[k];
             const Placed M = place_at(model, &path, nullptr, model.surfaces[static_cast<size_t>(pair.master)], s);
@@ -880,7 +878,7 @@ std::string fe_contact_summary(const Model& model) {
             SurfaceMesh mesh;
             mesh.segments = M.segments;
             BucketSearch search;
-            search.init(mesh, S.nodes, C.self, widened_search(S, M, mesh, x0, C.self), x0);
+            search.init(mesh, S.nodes, C.self, widened_search(S, M), x0);
             const double capture = search.params().depth;
             std::vector<Vec3> normal(S.nodes.size());
             node_area_vectors(x0, S, normal);

@@ -235,6 +235,9 @@ void BucketSearch::init(const SurfaceMesh& master, std::span<const std::int32_t>
     if (!(p.depth > 0)) p.depth = 0.5 * size_;
     if (!(p.margin > 0)) p.margin = 0.25 * size_;
     if (!(p.cell > 0)) p.cell = size_ + 2 * (p.depth + p.margin);
+    p.depth += p.reach;
+    p.cell += 2 * p.reach;
+    p.reach = 0;   // taken in
     params_ = p;
     rebuild(x, xs);
     reserve_slack(entry_);

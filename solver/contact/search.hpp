@@ -103,10 +103,13 @@ void fill_nodes(SurfaceMesh& m);
 // only the cost, never what is found (bench/bench_search.cpp, two sheets: cells of 2 to 4 L
 // build equally fast, within 10 %; 1 to 1.5 L 20 to 25 % slower with twice the memory;
 // larger cells put more segments in a node's cell where the surface is folded: 2.5 L).
+// reach: added to the depth (and twice to the cell) after the automatic values are chosen: a
+// contact's thickness, or half the longest slave edge when the slave points are edge midpoints.
 struct SearchParams {
     double margin = 0;
     double cell = 0;
     double depth = 0;
+    double reach = 0;
 };
 
 class BucketSearch {

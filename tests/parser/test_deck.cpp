@@ -240,7 +240,7 @@ TEST(Schema, NotImplementedKeywordIsRefusedWithItsLine) {
 KEYWORD TEST.PLANNED
   IN SYSTEM.MODEL
   NAMED
-  STATUS planned a later capability
+  STATUS planned testing
   DOC A keyword of this test only.
   ATTR NAME | name | required | - | Name.
 )";
@@ -253,6 +253,6 @@ KEYWORD TEST.PLANNED
         DeckIndex ix(d, schema);
         occ::solver::compile(ix);
     } catch (const occ::UserError& err) { e = err.what(); }
-    EXPECT_EQ(e, "t.xml:14: TEST.PLANNED \"k\": TEST.PLANNED is not implemented yet (it comes with a later capability); "
+    EXPECT_EQ(e, "t.xml:14: TEST.PLANNED \"k\": TEST.PLANNED is not implemented yet (it comes with testing); "
                  "remove it or wrap it in <DISABLE> to run the rest of the deck");
 }
