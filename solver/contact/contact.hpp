@@ -44,6 +44,13 @@ struct PairValue {
     Vec3 force = Vec3::Zero();     // on the slave (N, reference space), friction included
 };
 
+// The element penalty of one node over one contact episode (contact_fe.hpp penalty_force): its
+// last force and penetration, and the energy its spring holds.
+struct PenaltyHistory {
+    double force = 0, delta = 0;
+    double energy = 0;
+};
+
 // CONTACT.MB_FE: one node against one master surface (contact_fe.hpp).
 struct NodeSlot {
     mb::CharHistory history;       // committed at every FE cycle
@@ -51,9 +58,7 @@ struct NodeSlot {
     double offset = 0;             // INITIAL_TYPE REMOVE: the initial depth still subtracted
     std::int8_t state = 0;         // NodeSlotState (contact_fe.cpp)
     std::int32_t segment = -1;     // FE_FE: the master segment it touches
-    // Without a characteristic: the penalty force and the penetration it was reached at (the
-    // penalty is applied in increments: contact_fe.cpp penalty_force).
-    double penalty_force = 0, penalty_delta = 0;
+    PenaltyHistory penalty;        // without a characteristic: the element penalty's (contact_fe.hpp)
 };
 
 struct ContactState {

@@ -134,14 +134,14 @@ double update_slot(const NodeHit& h, NodeSlot& slot) {
         slot.state = kFront;
         slot.offset = 0;
         slot.history = mb::CharHistory{};
-        slot.penalty_force = slot.penalty_delta = 0;
+        slot.penalty = PenaltyHistory{};
         return 0;
     }
     if (slot.state == kBehind) return 0;
     if (!h.inside) {
         slot.state = kBehind;
         slot.history = mb::CharHistory{};
-        slot.penalty_force = slot.penalty_delta = 0;
+        slot.penalty = PenaltyHistory{};
         return 0;
     }
     slot.state = kTouching;
@@ -226,21 +226,6 @@ void node_spring_add(ContactState& cs, std::int32_t node, double m, double dt_e,
     cs.fe_node_dt[n] = cs.fe_node_dt[n] == 0 ? dt_e : std::min(cs.fe_node_dt[n], dt_e);
 }
 
-// The penalty k follows the element's current modulus, which a foam's loading and unloading
-// change (stiffer on its unloading branch, stiffer again as it densifies). As k delta, a spring
-// whose k rose between loading and unloading pushes back harder than it was pushed: the DoTSID
-// LGI deck's arm foam on its rib pads gained 58 J in 5 ms that way. Applied in increments,
-// F += k d(delta) and kept within [0, k delta], a k that only rises returns less than it took,
-// and it is the total form while k is constant. Known defects (docs/theory-contact.md 5): a k
-// that falls and rises again leaves the force short of k delta (a node can sit inside at zero
-// force); one that rises and then falls part-way can still return more than it took.
-double penalty_force(NodeSlot& slot, double k, double delta) {
-    const double f = std::clamp(slot.penalty_force + k * (delta - slot.penalty_delta), 0.0, k * std::max(delta, 0.0));
-    slot.penalty_force = f;
-    slot.penalty_delta = delta;
-    return f;
-}
-
 struct Spring {
     double k = 0, c = 0;   // the contact tangent and damping (zero where the node does not integrate)
 };
@@ -256,7 +241,7 @@ Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, do
         const double scale = ch.stress ? A : 1.0;
         Fn += scale * (mb::char_elastic(ch, slot.history, delta) + mb::char_damping(model, ch, rate));
     } else {
-        Fn += penalty_force(slot, kPenaltyScale * m / (dt_e * dt_e), delta);   // the element's own stiffness (contact_fe.hpp)
+        Fn += penalty_force(slot.penalty, kPenaltyScale * m / (dt_e * dt_e), delta);   // the element's own stiffness (contact_fe.hpp)
     }
     spring = Spring{};
     // (a bare node, on no element, has no step of its own: its characteristic's spring still bounds it)
@@ -643,6 +628,31 @@ SearchParams widened_search(const FeSurface& S, const FeSurface& M) {
 }
 
 }  // namespace
+
+// Loading (delta not falling): the total form, and the spring holds its potential k delta^2 / 2.
+// Unloading: the force solves E = E_prev + (F_prev + F) / 2 * d(delta) (the trapezoidal rule, as
+// the cycle's work sums) with F = sqrt(2 k E): F^2 - k dd F - 2 k E' = 0, E' = E_prev + F_prev dd
+// / 2; with k constant it is F = k delta exactly (the discriminant is k^2 (dd + 2 delta_prev)^2).
+// Where E' < 0 the spring has nothing left: F = 0, after one cycle's overdraw by the trapezoidal
+// rule of at most k' dd^2 / 8 (k' the stiffness F_prev had). E never exceeds the current
+// potential: a k falling while unloading takes the difference (dissipation).
+double penalty_force(PenaltyHistory& p, double k, double delta) {
+    const double d = std::max(delta, 0.0), dd = d - p.delta;
+    const double potential = 0.5 * k * d * d;
+    if (dd >= 0) {
+        p.force = k * d;
+        p.energy = potential;
+        p.delta = d;
+        return p.force;
+    }
+    const double e = p.energy + 0.5 * p.force * dd;
+    const double disc = k * k * dd * dd + 8 * k * e;
+    const double f_energy = disc > 0 ? std::max(0.0, 0.5 * (k * dd + std::sqrt(disc))) : 0.0;
+    p.force = std::min(k * d, f_energy);
+    p.energy = std::clamp(e + 0.5 * p.force * dd, 0.0, potential);
+    p.delta = d;
+    return p.force;
+}
 
 void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactState& cs) {
     const size_t models = fe.ranges.size();

@@ -55,6 +55,24 @@ void init_fe_contacts(const Model& model, ContactState& cs);
 // are far softer than one element.
 constexpr double kPenaltyScale = 1.0;
 
+// The element penalty's force at penetration delta for its current k, updating its history
+// (docs/theory-contact.md 5). The penalty k follows the element's current stiffness, which rises
+// as the element under the node crushes and densifies and moves with a foam's strain rate:
+// - while the node goes in (or stays), the total form F = k delta: the penetration is bounded by
+//   the current stiffness, whatever k did before (applied in increments, F += k d(delta), a k
+//   that fell and rose again left the force short for good: a Cowper-Symonds crush let the plate
+//   9.8 mm into the foam, a node sat inside at zero force; review, session 7);
+// - while it comes out, the force is the one whose unloading on the current k returns exactly
+//   the energy E the spring holds, F = min(k delta, sqrt(2 k E)): a k that rises as it comes out
+//   (a hysteretic foam's steeper unloading) cannot give back more than the spring held (as the
+//   total form, the DoTSID LGI deck's arm foam on its rib pads gained 58 J in 5 ms).
+// Its slope in delta is k on both branches (no jump at a turn, which an explicit step would turn
+// into work). What it can give back unpaid is the potential k delta^2 / 2 that a k rising under
+// a loaded node adds, bounded by the spring's fullest potential: the price of the penalty's
+// compliance, which an energy-exact law pays in penetration instead (measured: the LGI's arm
+// foam sank 6.6 mm into its rib pads, 1.3 mm as here).
+double penalty_force(PenaltyHistory& p, double k, double delta);
+
 // After fe::init (init_coupling calls it): builds the FE_FE searches (allocates; the cycles do
 // not) and the bound of every FE model with every slave node touching at its characteristic's
 // initial tangent (the run's constant step starts inside it).

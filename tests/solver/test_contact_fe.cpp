@@ -6,6 +6,7 @@
 // (x the plate's travel since touching, u the block's crush, sigma_N the nominal stress against
 // log strain of the deck's curve, k_s the contact's STRESS stiffness in series), integrated
 // here with RK4 at a step 20 times finer than the run's. Each tolerance is argued next to it.
+#include <random>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -373,40 +374,191 @@ TEST(ContactMbFe, PenaltyFromTheElementsHoldsThePlate) {
     occ_test::record(t, "plate energy after vs before", eE, 0.01, "relative");
 }
 
-// The element penalty follows the element's current modulus, and a hysteretic foam unloads on a
-// steeper slope than it loaded (HYS_MODEL 2): as the total k delta, the unloading spring pushed
-// harder than the loading one and the contact gave back more than it took (the DoTSID LGI
-// deck's foam contacts: -58 J in 5 ms). Applied in increments (penalty_force, contact_fe.cpp) it
-// cannot: the contact's energy, the work its forces took from the plate and the nodes, stays
-// >= 0 at every step through loading, unloading and the plate's departure, to 1e-4 of the 20 J
-// impact: the per-cycle work sums' own discretisation (measured 1e-6; the total form gave back
-// 0.47 of the impact energy here).
-TEST(ContactMbFe, ElementPenaltyNeverGivesBackMoreThanItTook) {
+// The element penalty follows the element's current stiffness, which rises as the struck
+// elements crush; a hysteretic foam (HYS_MODEL 2) unloads on a steeper slope than it loaded. The
+// law (penalty_force, contact_fe.hpp) gives back no more than its springs hold; what it can
+// return unpaid is the potential k delta^2 / 2 that a k rising under a loaded node adds, at most
+// the springs' fullest potential. The run measures a second overdraw, the coupling's: the
+// contact's reactions reach the plate one multibody step late (coupling.hpp), a loading force a
+// step too little and an unloading one a step too long, proportional to the step h. So the
+// contact's lowest energy (the work its forces took from the plate and the nodes, through
+// loading, unloading and the plate's departure) and its springs' fullest potential are taken at
+// h and h / 4 and extrapolated to h -> 0 (Richardson, first order); the overdraw left must not
+// exceed that potential (measured 0.019 and 0.019 of the 20 J impact). The coupling's part must
+// shrink with the step.
+TEST(ContactMbFe, ElementPenaltyNeverGivesBackMoreThanItsSpringsHeld) {
+    struct Extremes {
+        double lowest = 0, potential = 0;
+    };
+    auto run = [](double h) {
+        Crush c;
+        c.chr = "";
+        c.foam_attrs = "HYS_MODEL=\"2\"";
+        c.h = h;
+        occ_test::HybridRun r(model_of(crush_deck(c), "crush"));
+        const int plate = body_index(r.model, "/Rig/Plate");
+        const double E0 = 0.5 * c.mass * c.v0 * c.v0;
+        Extremes x;
+        double highest = 0;
+        bool left = false;
+        const auto steps = static_cast<long>(std::llround(c.t_end / c.h));
+        for (long i = 0; i < steps && !r.fe.failed; ++i) {
+            r.step();
+            const double e = occ::solver::contact::contact_energy(r.cs);
+            double held = 0;
+            for (const auto& slot : r.cs.fe_slots) held += slot.penalty.energy;
+            x.lowest = std::min(x.lowest, e / E0);
+            x.potential = std::max(x.potential, held / E0);
+            highest = std::max(highest, e);
+            if (c.L - r.mb.body_pos[static_cast<size_t>(plate)].z() < -1e-3 && highest > 0) {
+                left = true;
+                break;
+            }
+        }
+        EXPECT_FALSE(r.fe.failed);
+        EXPECT_TRUE(left) << "the plate did not leave the block (h " << h << ")";
+        EXPECT_GT(x.potential, 1e-3) << "the contact never loaded";
+        return x;
+    };
+    const Extremes coarse = run(2e-5), fine = run(5e-6);
+    const double overdraw = -(4 * fine.lowest - coarse.lowest) / 3;
+    const double potential = (4 * fine.potential - coarse.potential) / 3;
+    const std::string t = occ_test::current_test();
+    occ_test::record(t, "overdraw at h -> 0 / the springs' fullest potential", overdraw / potential, 1, "-");
+    EXPECT_LT(overdraw, potential) << "lowest contact energy / E0: " << coarse.lowest << " at h 2e-5, " << fine.lowest
+                                   << " at 5e-6; potential " << coarse.potential << ", " << fine.potential;
+    EXPECT_GT(fine.lowest - coarse.lowest, 0) << "the coupling's overdraw should shrink with the step";
+}
+
+// A Cowper-Symonds foam's modulus follows its strain rate, which jumps from cycle to cycle in
+// the struck elements (x 20 at 100 1/s): the penalty's k falls and rises again many times in one
+// impact. Applied in increments the penalty lost its force at every fall for good, and the plate
+// sank 9.8 mm into the 50 mm block, the contact absorbing 0.97 of its energy. With the total form
+// while the node goes in (penalty_force) no node goes deeper than one element's share of the
+// crush (as the elastic block's), and the plate leaves.
+TEST(ContactMbFe, ElementPenaltyHoldsARateStiffenedFoam) {
     Crush c;
     c.chr = "";
-    c.foam_attrs = "HYS_MODEL=\"2\"";
-    occ_test::HybridRun r(model_of(crush_deck(c), "crush"));
-    const int plate = body_index(r.model, "/Rig/Plate");
-    const double E0 = 0.5 * c.mass * c.v0 * c.v0;
-    double lowest = 0, highest = 0;
-    bool left = false;
-    const auto steps = static_cast<long>(std::llround(c.t_end / c.h));
-    for (long i = 0; i < steps && !r.fe.failed; ++i) {
-        r.step();
-        const double e = occ::solver::contact::contact_energy(r.cs);
-        lowest = std::min(lowest, e);
-        highest = std::max(highest, e);
-        if (c.L - r.mb.body_pos[static_cast<size_t>(plate)].z() < -1e-3 && highest > 0) {
-            left = true;
-            break;
-        }
+    c.foam_attrs = "RATE_MODEL=\"COWPER_SYMONDS\" RATE_D=\"0.1\" RATE_P=\"2.3\"";
+    const Measured m = run_crush(c);
+    ASSERT_TRUE(m.left) << "the plate did not leave the block";
+    const double share = m.x_max / c.n;
+    EXPECT_LT(m.penetration_max, share) << "deepest node " << m.penetration_max << " m, crush " << m.x_max << " m";
+    std::printf("crush %.4g m, deepest node %.4g m, plate out at %.4g m/s\n", m.x_max, m.penetration_max, m.v_out);
+    occ_test::record(occ_test::current_test(), "deepest node / one element's share of the crush", m.penetration_max / share, 1, "-");
+}
+
+// The penalty's law by itself (penalty_force), on prescribed stiffness and penetration paths.
+namespace penalty_law {
+
+using occ::solver::contact::PenaltyHistory;
+using occ::solver::contact::penalty_force;
+
+// Loads (or unloads) from the history's penetration to d in n equal steps at stiffness k;
+// returns the work the forces took, by the trapezoidal rule on the forces returned.
+double move(PenaltyHistory& p, double k, double d, int n = 200) {
+    const double d0 = p.delta, f0 = p.force;
+    double work = 0, f_prev = f0, x_prev = d0;
+    for (int i = 1; i <= n; ++i) {
+        const double x = d0 + (d - d0) * i / n;
+        const double f = penalty_force(p, k, x);
+        work += 0.5 * (f_prev + f) * (x - x_prev);
+        f_prev = f, x_prev = x;
     }
-    ASSERT_FALSE(r.fe.failed);
-    ASSERT_TRUE(left) << "the plate did not leave the block";
-    EXPECT_GT(highest, 1e-6 * E0) << "the contact never loaded";
-    const std::string t = occ_test::current_test();
-    occ_test::record(t, "-(lowest contact energy) / impact energy", -lowest / E0, 1e-4, "relative");
-    EXPECT_GT(lowest, -1e-4 * E0);
+    return work;
+}
+
+}  // namespace penalty_law
+
+// k constant: the force is k delta wherever the penetration goes (the total form).
+TEST(ContactPenalty, ConstantStiffnessIsTheTotalForm) {
+    using namespace penalty_law;
+    PenaltyHistory p;
+    const double k = 3e5;
+    double worst = 0;
+    for (int i = 1; i < 2000; ++i) {
+        const double d = 1e-3 * (1.5 + std::sin(0.37 * i) + 0.3 * std::sin(2.9 * i));   // in and out, always > 0
+        worst = std::max(worst, std::abs(penalty_force(p, k, d) - k * d) / (k * 1e-3));
+    }
+    occ_test::record(occ_test::current_test(), "force against k delta / k 1 mm", worst, 1e-12, "relative");
+    EXPECT_LT(worst, 1e-12);
+}
+
+// k rising fourfold as the node turns back (a hysteretic foam's steeper unloading): the force
+// doubles (sqrt(4)), not fourfold, and the unloading on the new k returns the work the loading
+// put in, no more, reaching zero force half-way out (2 k d0 / 4 k = d0 / 2). As the total form
+// it would have returned four times that.
+TEST(ContactPenalty, StiffnessRisingAsTheNodeComesOutReturnsOnlyWhatItHeld) {
+    using namespace penalty_law;
+    PenaltyHistory p;
+    const double k = 1e5, d0 = 2e-3;
+    const double taken = move(p, k, d0);
+    const double dd = d0 / 1000;
+    double returned = 0, zero_at = 0;
+    double f_prev = p.force, x_prev = d0;
+    for (int i = 1; i <= 1000; ++i) {
+        const double x = d0 - i * dd;
+        const double f = penalty_force(p, 4 * k, x);
+        if (i == 1) {
+            EXPECT_NEAR(f, 2 * k * d0, 4 * k * dd);
+        }
+        returned += 0.5 * (f_prev + f) * (x_prev - x);
+        if (f == 0 && zero_at == 0) zero_at = x;
+        f_prev = f, x_prev = x;
+    }
+    EXPECT_LT(returned, taken + 4 * k * dd * dd / 8);   // at most one cycle's overdraw (contact_fe.cpp)
+    EXPECT_GT(returned, taken * (1 - 1e-3));
+    EXPECT_NEAR(zero_at, d0 / 2, 2 * dd);
+    occ_test::record(occ_test::current_test(), "work returned vs taken", std::abs(returned - taken) / taken, 1e-3, "relative");
+}
+
+// k falling to a fifth and rising again at a fixed penetration (a rate factor relaxing, then
+// loading again): the force follows it down and comes back to k delta (the incremental form
+// stayed at a fifth).
+TEST(ContactPenalty, StiffnessFallingAndRisingAgainRecoversTheForce) {
+    using namespace penalty_law;
+    PenaltyHistory p;
+    const double k = 1e5, d0 = 2e-3;
+    move(p, k, d0);
+    EXPECT_NEAR(penalty_force(p, k / 5, d0), k * d0 / 5, 1e-9 * k * d0);
+    EXPECT_NEAR(penalty_force(p, k, d0), k * d0, 1e-9 * k * d0);
+}
+
+// Any stiffness and penetration paths (pseudo-random, reproducible; k jumping x 0.2 .. x 4.5 every
+// step): over each contact episode, from the first touch to the node's leaving, the forces never
+// give back more work than they took, but for what the law grants by construction: the
+// potential a k rising under a node going in adds (the total form there), and one cycle's
+// overdraw each time the spring runs out coming out (k' dd^2 / 8, contact_fe.cpp). What is
+// checked is that coming out never creates energy: every unloading step returns at most what
+// the spring holds.
+TEST(ContactPenalty, ComingOutNeverGivesBackMoreThanItHeld) {
+    using namespace penalty_law;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    double worst = 0, granted_total = 0;
+    for (int e = 0; e < 400; ++e) {
+        PenaltyHistory p;
+        double work = 0, f_prev = 0, k_prev = 0, x = 0, granted = 0, lowest = 0;
+        const double dd = 1e-5 * (0.2 + u(rng));
+        for (int i = 0; i < 5000; ++i) {
+            const double k = 1e5 * std::exp(3 * (u(rng) - 0.5));
+            const double step = dd * (u(rng) < 0.55 ? 1 : -1);
+            const double x_new = x + step;
+            if (x_new <= 0) break;   // apart: the episode ends (update_slot resets the history)
+            const double held = p.energy;
+            const double f = penalty_force(p, k, x_new);
+            const double w = 0.5 * (f_prev + f) * step;
+            work += w;
+            if (step > 0) granted += std::max(0.0, p.energy - held - w);          // the loading's potential
+            if (step < 0 && p.energy == 0 && f_prev > 0) granted += k_prev * dd * dd / 8;   // ran out
+            lowest = std::min(lowest, work + granted);
+            f_prev = f, k_prev = k, x = x_new;
+        }
+        worst = std::min(worst, lowest);
+        granted_total += granted;
+    }
+    EXPECT_GE(worst, 0) << "an unloading gave back more than the spring held";
+    EXPECT_GT(granted_total, 0) << "the paths never loaded against a rising k: the check is empty";
 }
 
 namespace {
