@@ -106,6 +106,32 @@ double stable_step(const fe::FeState& fe, const contact::ContactState* contacts,
     return contacts ? std::min(dt, contact::fe_contact_step(*contacts, static_cast<int>(m))) : dt;
 }
 
+// Each FE contact's penalty is made for a step that does not change through the run
+// (contact_fe.hpp kPenaltyScale): the shorter of the multibody step and the stable step (x
+// REDUCTION_FACTOR) its slave's group of FE models starts with (a CONSTANT step never runs
+// longer cycles), or for a VARIABLE step the longest it can take (NR_OF_CYCLES per multibody
+// step). The pre-stressed start runs at most that step (settle). With one cycle per multibody
+// step the penalty therefore stiffens as the step shrinks (docs/dotsid.md 10.3).
+void set_penalty_steps(const Model& model, const Coupling& c, double h, contact::ContactState& cs) {
+    cs.fe_penalty_dt.assign(model.contacts.size(), 0.0);
+    for (std::size_t ci = 0; ci < model.contacts.size(); ++ci) {
+        const Contact& C = model.contacts[ci];
+        if (C.fe_slave < 0) continue;
+        const int slave = model.fe_surfaces[static_cast<std::size_t>(C.fe_slave)].fe_model;
+        double dt = h;
+        for (const std::vector<int>& group : c.groups) {
+            if (std::find(group.begin(), group.end(), slave) == group.end()) continue;
+            for (const int gm : group) {
+                const auto m = static_cast<std::size_t>(gm);
+                const bool variable = !model.fe.models.empty() && model.fe.models[m].variable_step;
+                const double longest = variable ? h / c.model_cycles_given[m] : c.model_fe_step[m];
+                if (longest > 0) dt = std::min(dt, longest);
+            }
+        }
+        cs.fe_penalty_dt[ci] = dt;
+    }
+}
+
 }  // namespace
 
 std::string coupling_summary(const Model& model) {
@@ -183,6 +209,7 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
         if (c.model_fe_step[m] > 0) c.fe_step = std::min(c.fe_step, c.model_fe_step[m]);
     }
     if (!std::isfinite(c.fe_step)) c.fe_step = 0;   // nothing deformable (only rigid / NULL parts)
+    if (contacts) set_penalty_steps(model, c, h, *contacts);
 }
 
 long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, contact::ContactState* contacts) {
@@ -209,6 +236,13 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
     const std::vector<Vec3> still(model.bodies.size(), Vec3::Zero());
     const contact::BodyPath path{mb.body_pos, mb.body_pos, mb.body_rot, still, c.fe_step};   // the bodies held
     const CycleContacts cycle_contacts = with_contacts ? CycleContacts{contacts, &path, 0} : CycleContacts{};
+    // the penalty made for the settling step where it is longer than the run's (stable), the
+    // run's restored after
+    std::vector<double> run_penalty_dt;
+    if (with_contacts) {
+        run_penalty_dt = contacts->fe_penalty_dt;
+        for (double& d : contacts->fe_penalty_dt) d = std::max(d, c.fe_step);
+    }
     for (long j = 0; j < cycles && !fe.failed; ++j) {
         // A model stops settling (frozen) once its own time is over.
         for (std::size_t i = 0; i < F.node_ids.size(); ++i) {
@@ -222,7 +256,10 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
         fe_cycle(model, fe, c, c.fe_step, {}, cycle_contacts);
         if (with_contacts) contact::fe_contact_reactions(*contacts, c.fe_step);   // the last cycle's stays
     }
-    if (with_contacts) contacts->fe_work = contacts->fe_work_free = 0;
+    if (with_contacts) {
+        contacts->fe_work = contacts->fe_work_free = 0;
+        contacts->fe_penalty_dt = run_penalty_dt;
+    }
     fe.time = t0;
     fe.prescribed = prescribed;
     fe.mass_damping.clear();

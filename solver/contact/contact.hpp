@@ -44,8 +44,8 @@ struct PairValue {
     Vec3 force = Vec3::Zero();     // on the slave (N, reference space), friction included
 };
 
-// The element penalty of one node over one contact episode (contact_fe.hpp penalty_force): its
-// last force and penetration, and the energy its spring holds.
+// The penalty of one node over one contact episode (contact_fe.hpp penalty_force): its last force
+// and penetration, and the net work its spring has taken, all it may give back.
 struct PenaltyHistory {
     double force = 0, delta = 0;
     double energy = 0;
@@ -83,6 +83,9 @@ struct ContactState {
     std::vector<int> fe_first;
     std::vector<NodeSlot> fe_slots;
     std::vector<Vec3> fe_resultant;              // per contact: force on its slave nodes, last cycle (N)
+    // Per contact: the FE cycle step its penalty is made for (contact_fe.hpp kPenaltyScale), the
+    // longest its slave's model can take: set by init_coupling once the cycles are chosen.
+    std::vector<double> fe_penalty_dt;
     std::vector<std::int32_t> fe_forced_node;    // this cycle's forced nodes and forces (for the work)
     std::vector<Vec3> fe_forced;
     std::vector<std::int8_t> fe_forced_free;     // ... whether the node is free (not prescribed)

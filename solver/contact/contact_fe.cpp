@@ -196,12 +196,16 @@ double node_step(double m, double dt_e, double k, double c) {
 }
 
 // Contact tangent and damping of a node of area A under the characteristic ci (-1: the
-// penalty from dt_e) at penetration d.
+// penalty) at penetration d, for the step bound. The penalty s m / dt^2 depends on the cycle's
+// own step dt: it is stable where 4 dt^2 / dt_e^2 + s <= 4 (the central difference's bound),
+// dt <= dt_e sqrt(1 - s / 4), which node_step gives for the spring k = m 4 s / ((4 - s) dt_e^2)
+// (contact_fe.hpp).
 void node_spring(const Model& model, const Contact& C, int ci, double A, double m, double dt_e, double d, double& k,
                  double& c) {
     c = C.damp_coef;
     if (ci < 0) {
-        k = kPenaltyScale * m / (dt_e * dt_e);
+        k = m * 4 * kPenaltyScale / ((4 - kPenaltyScale) * dt_e * dt_e);
+        c += 2 * kPenaltyDamping * std::sqrt(k * m);
         return;
     }
     const Characteristic& ch = model.characteristics[static_cast<size_t>(ci)];
@@ -212,8 +216,9 @@ void node_spring(const Model& model, const Contact& C, int ci, double A, double 
 
 // A node's contact force at penetration delta > 0 along the unit normal n (pointing where the
 // node is pushed), with the node's velocity relative to the surface v_rel: the characteristic
-// ci (FORCE per node, STRESS x the node's area A; -1 the penalty from the node's mass m and its
-// elements' step dt_e), DAMP_COEF, friction (capped for a free node of mass m). Commits the
+// ci (FORCE per node, STRESS x the node's area A; -1 the penalty from the node's mass m and the
+// model's longest cycle step dt_penalty; dt_e its elements' step, for the step bound), DAMP_COEF,
+// friction (capped for a free node of mass m over the cycle dt). Commits the
 // slot's history; returns its contact spring in `spring` for the step bound (node_spring_add).
 // The contact springs on one node add up for its step bound (a foam node between the impactor
 // and a rib is in two contacts): summed here over the cycle, bounded at its end (fe_step_bounds).
@@ -226,12 +231,19 @@ void node_spring_add(ContactState& cs, std::int32_t node, double m, double dt_e,
     cs.fe_node_dt[n] = cs.fe_node_dt[n] == 0 ? dt_e : std::min(cs.fe_node_dt[n], dt_e);
 }
 
+// The step the penalty of contact ci is made for (ContactState::fe_penalty_dt), the cycle's own
+// before init_coupling has set it.
+double penalty_step(const ContactState& cs, size_t ci, double dt) {
+    return ci < cs.fe_penalty_dt.size() && cs.fe_penalty_dt[ci] > 0 ? cs.fe_penalty_dt[ci] : dt;
+}
+
 struct Spring {
     double k = 0, c = 0;   // the contact tangent and damping (zero where the node does not integrate)
 };
 
 Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, double delta, const Vec3& n,
-                const Vec3& v_rel, double A, double m, double dt_e, double dt, bool free, Spring& spring) {
+                const Vec3& v_rel, double A, double m, double dt_e, double dt, double dt_penalty, bool free,
+                Spring& spring) {
     const double vn = v_rel.dot(n), rate = -vn;
     double Fn = C.damp_coef * rate;
     if (ci >= 0) {
@@ -241,7 +253,9 @@ Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, do
         const double scale = ch.stress ? A : 1.0;
         Fn += scale * (mb::char_elastic(ch, slot.history, delta) + mb::char_damping(model, ch, rate));
     } else {
-        Fn += penalty_force(slot.penalty, kPenaltyScale * m / (dt_e * dt_e), delta);   // the element's own stiffness (contact_fe.hpp)
+        // the model's longest cycle step (contact_fe.hpp); none where the node has no element
+        const double k = std::isfinite(dt_e) ? kPenaltyScale * m / (dt_penalty * dt_penalty) : 0.0;
+        Fn += penalty_force(slot.penalty, k, delta) + 2 * kPenaltyDamping * std::sqrt(k * m) * rate;
     }
     spring = Spring{};
     // (a bare node, on no element, has no step of its own: its characteristic's spring still bounds it)
@@ -435,7 +449,7 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
         Spring spring;
         const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_normal, v_node - v_master,
                                   std::abs(best_normal.dot(cs.fe_node_normal[j])),
-                                  m_eff, dt_e, dt, any_free, spring);
+                                  m_eff, dt_e, dt, penalty_step(cs, ci, dt), any_free, spring);
         if (spring.k + spring.c > 0) {
             if (!fe.prescribed[static_cast<size_t>(node)]) node_spring_add(cs, node, m_eff, dt_slave, spring.k, spring.c);
             for (int i = 0; i < 4; ++i) {
@@ -605,7 +619,8 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
                                      free_side[1] ? dt_side[1] : std::numeric_limits<double>::infinity());
         const double area = std::abs(best_m.dot((1 - s) * cs.fe_node_normal[slot_of(S, a)] + s * cs.fe_node_normal[slot_of(S, b)]));
         Spring spring;
-        const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_m, v_rel, area, m_eff, dt_e, dt, any_free, spring);
+        const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_m, v_rel, area, m_eff, dt_e, dt,
+                                  penalty_step(cs, ci, dt), any_free, spring);
         if (spring.k + spring.c > 0)
             for (int i = 0; i < 4; ++i)
                 if (!fe.prescribed[static_cast<size_t>(nodes[i])])
@@ -629,27 +644,18 @@ SearchParams widened_search(const FeSurface& S, const FeSurface& M) {
 
 }  // namespace
 
-// Loading (delta not falling): the total form, and the spring holds its potential k delta^2 / 2.
-// Unloading: the force solves E = E_prev + (F_prev + F) / 2 * d(delta) (the trapezoidal rule, as
-// the cycle's work sums) with F = sqrt(2 k E): F^2 - k dd F - 2 k E' = 0, E' = E_prev + F_prev dd
-// / 2; with k constant it is F = k delta exactly (the discriminant is k^2 (dd + 2 delta_prev)^2).
-// Where E' < 0 the spring has nothing left: F = 0, after one cycle's overdraw by the trapezoidal
-// rule of at most k' dd^2 / 8 (k' the stiffness F_prev had). E never exceeds the current
-// potential: a k falling while unloading takes the difference (dissipation).
+// The force of this cycle solves E = E' + F dd / 2, E' = E_prev + F_prev dd / 2 (the trapezoidal
+// rule, as the cycle's work sums), with F = sqrt(2 k E): F^2 - k dd F - 2 k E' = 0. With k
+// constant it is F = k delta exactly (the discriminant is k^2 (dd + 2 delta_prev)^2). Where
+// E' < 0 the spring has nothing left: F = 0, after one cycle's overdraw by the trapezoidal rule
+// of at most k' dd^2 / 8 (k' the stiffness F_prev had).
 double penalty_force(PenaltyHistory& p, double k, double delta) {
     const double d = std::max(delta, 0.0), dd = d - p.delta;
-    const double potential = 0.5 * k * d * d;
-    if (dd >= 0) {
-        p.force = k * d;
-        p.energy = potential;
-        p.delta = d;
-        return p.force;
-    }
     const double e = p.energy + 0.5 * p.force * dd;
     const double disc = k * k * dd * dd + 8 * k * e;
     const double f_energy = disc > 0 ? std::max(0.0, 0.5 * (k * dd + std::sqrt(disc))) : 0.0;
     p.force = std::min(k * d, f_energy);
-    p.energy = std::clamp(e + 0.5 * p.force * dd, 0.0, potential);
+    p.energy = std::max(e + 0.5 * p.force * dd, 0.0);
     p.delta = d;
     return p.force;
 }
@@ -835,7 +841,7 @@ void fe_contact_forces(const Model& model, const BodyPath& path, double s, doubl
                 const double mass = model.fe.mass[n], dt_e = node_element_step(model, fe, S, j);
                 const Vec3 F = node_force(model, C, pair.characteristic, slot, delta, h.normal, v_rel,
                                           std::abs(h.normal.dot(cs.fe_node_normal[j])), mass, dt_e,
-                                          dt, free, spring);
+                                          dt, penalty_step(cs, ci, dt), free, spring);
                 if (free && spring.k + spring.c > 0) node_spring_add(cs, node, mass, dt_e, spring.k, spring.c);
                 if (F.isZero(0)) continue;
                 push_force(fe, cs, node, F);

@@ -46,31 +46,38 @@ void init_fe_contacts(const Model& model, ContactState& cs);
 // elements whose smallest stable step is dt_e (their stiffness k_e = m (2 / dt_e)^2 / 4 as the
 // highest mode sees it) with a contact tangent k and damping c:
 //   omega^2 = 4 / dt_e^2 + k / m,  zeta = c / (2 m omega),  dt = 2 / omega (sqrt(1 + zeta^2) - zeta)
-// (the central difference's bound for a damped oscillator). The penalty without a
-// characteristic is k = kPenaltyScale m / dt_e^2, the element's own stiffness: a node then
-// penetrates about as far as its element compresses under the same force, and the penalty
-// follows the element's current (consistent) modulus as the material stiffens; the node's
-// step falls by 2 / sqrt(5) (11 %). A tenth of it (LS-DYNA's SOFSCL) lets a foam column
-// struck by a plate take the plate 35 mm into a 50 mm block: the column's elements in series
-// are far softer than one element.
-constexpr double kPenaltyScale = 1.0;
+// (the central difference's bound for a damped oscillator).
+//
+// The penalty without a characteristic is k = kPenaltyScale m / dt^2, m the node's mass and dt
+// the FE cycle's own step: a soft constraint (LS-DYNA's SOFT=1 form) as stiff as the explicit
+// step allows, whatever the node's elements do. It is stable where 4 dt^2 / dt_e^2 +
+// kPenaltyScale <= 4: the node's step falls to dt_e sqrt(1 - kPenaltyScale / 4) (3.2 % at 0.25;
+// a node in two penalty contacts, a foam between a plate and a rib, 6.5 %).
+// It was the element's own stiffness, m / dt_e^2 with dt_e its elements' current step, so that
+// a node penetrated about as far as its element compressed. That k moved under a node in
+// contact, x 100 as the DoTSID LGI's arm foam densified under the plate and from cycle to cycle
+// with a foam's strain rate, and every law for a moving k failed one way or another (measured,
+// docs/theory-contact.md 5): the total form k delta gave back work it never took (the LGI's
+// contacts went to -15 J of 713 J, more at a smaller step); increments F += k d(delta) left the
+// force short for good where k fell and rose again (a Cowper-Symonds crush let the plate 9.8 mm
+// into its foam, the contacts absorbed 40 J of the LGI); an energy-exact law let the plate sink
+// 6.6 mm into the arm foam. With k from the cycle's step it is constant while the step is, the
+// spring is elastic, and the law below is only needed where the step changes.
+constexpr double kPenaltyScale = 0.25;
+// The penalty's damping as a fraction of its critical damping, 2 sqrt(k m): as stiff as the step
+// allows, an undamped penalty throws a struck node back off (restitution 1): the DoTSID LGI's
+// arm foam chattered on its plate, the plate's load dropping to zero every other sample. At
+// 0.5 a node striking a surface keeps 16 % of its speed (exp(-pi zeta / sqrt(1 - zeta^2))).
+constexpr double kPenaltyDamping = 0.5;
 
-// The element penalty's force at penetration delta for its current k, updating its history
-// (docs/theory-contact.md 5). The penalty k follows the element's current stiffness, which rises
-// as the element under the node crushes and densifies and moves with a foam's strain rate:
-// - while the node goes in (or stays), the total form F = k delta: the penetration is bounded by
-//   the current stiffness, whatever k did before (applied in increments, F += k d(delta), a k
-//   that fell and rose again left the force short for good: a Cowper-Symonds crush let the plate
-//   9.8 mm into the foam, a node sat inside at zero force; review, session 7);
-// - while it comes out, the force is the one whose unloading on the current k returns exactly
-//   the energy E the spring holds, F = min(k delta, sqrt(2 k E)): a k that rises as it comes out
-//   (a hysteretic foam's steeper unloading) cannot give back more than the spring held (as the
-//   total form, the DoTSID LGI deck's arm foam on its rib pads gained 58 J in 5 ms).
-// Its slope in delta is k on both branches (no jump at a turn, which an explicit step would turn
-// into work). What it can give back unpaid is the potential k delta^2 / 2 that a k rising under
-// a loaded node adds, bounded by the spring's fullest potential: the price of the penalty's
-// compliance, which an energy-exact law pays in penetration instead (measured: the LGI's arm
-// foam sank 6.6 mm into its rib pads, 1.3 mm as here).
+// The penalty's force at penetration delta for its current k, updating its history. Its state is
+// the net work E the spring has taken, and its force the one whose unloading on the current k
+// returns exactly that: F = min(k delta, sqrt(2 k E)). With k constant it is the total form
+// k delta. Where k changes (the FE step's cycles per multibody step change, a node slides onto
+// a segment whose nodes are lighter), a k rising adds no energy (the force rises as sqrt(k)), a k
+// falling costs none (F returns to k delta when k comes back), and the spring never gives back
+// more than it took. Its slope in delta is k on both branches: no jump at a turn, which an
+// explicit step would turn into work.
 double penalty_force(PenaltyHistory& p, double k, double delta);
 
 // After fe::init (init_coupling calls it): builds the FE_FE searches (allocates; the cycles do

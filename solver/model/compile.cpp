@@ -854,7 +854,7 @@ private:
         if (type == "COMBINED")
             ix_.fail(*f.record, "CONTACT_TYPE", "COMBINED is built for CONTACT.MB_MB only: give the contact its own CHAR, "
                                                 "or CONTACT_TYPE=\"MASTER\" (the surface's CHAR) or \"SLAVE\" (a penalty "
-                                                "from the FE elements' own stiffness)");
+                                                "from the FE step and the nodes' mass)");
         for (int mi : contact_side(r, "MASTER_SURFACE")) {
             const Surface& M = m_.surfaces[static_cast<size_t>(mi)];
             ContactPair p;
@@ -880,7 +880,7 @@ private:
 
     // CONTACT.FE_FE: the slave group's nodes against the master group's segments (one group on
     // both sides: self contact). The characteristic is the contact's own CHAR, else the
-    // elements' penalty (FE groups carry no CHAR of their own).
+    // FE penalty (FE groups carry no CHAR of their own).
     void contact_fe_fe(const Record& r, Contact C) {
         C.kind = ContactKind::FeFe;
         C.initial = initial_type(r);
@@ -908,7 +908,7 @@ private:
         const ContactForce f = contact_force_char(r);
         if (f.type == "COMBINED")
             ix_.fail(*f.record, "CONTACT_TYPE", "COMBINED is built for CONTACT.MB_MB only: give the contact its own CHAR, "
-                                                "or none (a penalty from the FE elements' own stiffness)");
+                                                "or none (a penalty from the FE step and the nodes' mass)");
         C.characteristic = f.own;
         const bool stress = f.own >= 0 && m_.characteristics[static_cast<size_t>(f.own)].stress;
         for (size_t i = 0; i < S.nodes.size(); ++i)

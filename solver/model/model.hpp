@@ -309,7 +309,7 @@ struct Contact {
     int fe_master = -1;           // FeFe
     bool self = false;            // FeFe: master and slave are one surface
     bool edge_to_edge = false;    // FeFe: EDGE_TO_EDGE=ON, the solids' edges against each other too
-    int characteristic = -1;      // FeFe: CONTACT_FORCE.CHAR CHAR, -1 the elements' penalty
+    int characteristic = -1;      // FeFe: CONTACT_FORCE.CHAR CHAR, -1 the FE penalty (contact_fe.hpp)
     InitialPenetration initial = InitialPenetration::None;
     double friction = 0;          // FRIC_COEF
     int friction_function = -1;   // FRIC_FUNC: coefficient against sliding speed; -1 none

@@ -146,9 +146,10 @@ int body_index(const Model& m, const std::string& name) {
 
 struct Measured {
     double x_max = 0, t_max = 0, F_max = 0, v_out = 0, t_out = 0;
-    double penetration_max = 0;
+    double penetration_max = 0;   // the deepest node below the plate
+    double penalty_k = 0;         // the penalty springs of the block's top face summed (no characteristic)
     int cycles_max = 0;
-    std::vector<double> t, F;     // the force on the nodes   // the deepest node below the plate
+    std::vector<double> t, F;     // the force on the nodes
     bool left = false;
 };
 
@@ -161,6 +162,10 @@ Measured run_crush(const Crush& c) {
     Measured m;
     const auto steps = static_cast<long>(std::llround(c.t_end / c.h));
     const FeSurface& S = r.model.fe_surfaces.at(0);
+    const double dt_penalty = r.cs.fe_penalty_dt.at(0);
+    for (const std::int32_t n : S.nodes)
+        if (std::abs(r.fe.x[3 * static_cast<size_t>(n) + 2] - c.L) < 1e-9)
+            m.penalty_k += occ::solver::contact::kPenaltyScale * r.model.fe.mass[static_cast<size_t>(n)] / (dt_penalty * dt_penalty);
     for (long i = 0; i < steps && !r.fe.failed; ++i) {
         m.cycles_max = std::max(m.cycles_max, r.step());
         const double t = r.mb.time - c.gap / c.v0;   // since touching
@@ -351,13 +356,15 @@ TEST(ContactMbFe, BallStrikingAFreeFoamBlockConservesMomentumAndBalancesEnergy) 
                      "relative");
 }
 
-// Without a characteristic the contact is the penalty k = m / dt_e^2, the node's own element
-// stiffness (contact_fe.hpp): a node penetrates about as far as its element compresses under
-// the same force, so no node goes deeper than one element's share of the crush (x_max / n,
-// the column's n elements in series), and the plate's travel exceeds the stiff contact's 1-D
-// solution by no more than that penetration. Elastic and undamped, the plate leaves with its
-// impact speed (energy within the 1 %).
-TEST(ContactMbFe, PenaltyFromTheElementsHoldsThePlate) {
+// Without a characteristic the contact is the penalty k = s m / dt^2 of the FE cycle's step
+// (contact_fe.hpp). Here the cycle is the multibody step, 20 us, against the foam elements'
+// stable step of 150 us at rest and 20 us densified: k is 0.25 (150 / 20)^2 = 14 times a node's
+// own element stiffness at rest, as stiff at the densest, so a node penetrates less than its
+// element compresses under the same force: no node goes deeper than one element's share of the
+// crush (x_max / n, the column's n elements in series), and the plate's travel exceeds the stiff
+// contact's 1-D solution by no more than that penetration. Elastic and undamped, the plate
+// leaves with its impact speed (energy within the 1 %).
+TEST(ContactMbFe, PenaltyHoldsThePlate) {
     Crush c;
     c.chr = "";
     const Model model = model_of(crush_deck(c), "crush");
@@ -374,78 +381,73 @@ TEST(ContactMbFe, PenaltyFromTheElementsHoldsThePlate) {
     occ_test::record(t, "plate energy after vs before", eE, 0.01, "relative");
 }
 
-// The element penalty follows the element's current stiffness, which rises as the struck
-// elements crush; a hysteretic foam (HYS_MODEL 2) unloads on a steeper slope than it loaded. The
-// law (penalty_force, contact_fe.hpp) gives back no more than its springs hold; what it can
-// return unpaid is the potential k delta^2 / 2 that a k rising under a loaded node adds, at most
-// the springs' fullest potential. The run measures a second overdraw, the coupling's: the
-// contact's reactions reach the plate one multibody step late (coupling.hpp), a loading force a
-// step too little and an unloading one a step too long, proportional to the step h. So the
-// contact's lowest energy (the work its forces took from the plate and the nodes, through
-// loading, unloading and the plate's departure) and its springs' fullest potential are taken at
-// h and h / 4 and extrapolated to h -> 0 (Richardson, first order); the overdraw left must not
-// exceed that potential (measured 0.019 and 0.019 of the 20 J impact). The coupling's part must
-// shrink with the step.
-TEST(ContactMbFe, ElementPenaltyNeverGivesBackMoreThanItsSpringsHeld) {
-    struct Extremes {
-        double lowest = 0, potential = 0;
-    };
-    auto run = [](double h) {
+// A hysteretic foam (HYS_MODEL 2) unloads on a steeper slope than it loaded, and its elements
+// stiffen as they crush: as long as the penalty followed the elements' stiffness, it gave back
+// more than it took here (the total form: 1.9 % of the impact energy at h -> 0). Its k now comes
+// from the cycle's step (contact_fe.hpp) and the law gives back no more than it took. What the
+// run still measures below zero is the coupling's: the contact's reactions reach the plate one
+// multibody step late (coupling.hpp), a loading force a step too little and an unloading one a
+// step too long, an overdraw proportional to the step h. So the contact's lowest energy (the work
+// its forces took from the plate and the nodes, through loading, unloading and the plate's
+// departure) is taken at h and h / 4 and extrapolated to h -> 0 (Richardson, first order): what
+// is left is the law's own, bounded at 1e-3 of the 20 J impact (a quarter of the first-order
+// term at h).
+TEST(ContactMbFe, PenaltyNeverGivesBackMoreThanItTook) {
+    auto lowest_energy = [](double h) {
         Crush c;
         c.chr = "";
         c.foam_attrs = "HYS_MODEL=\"2\"";
         c.h = h;
         occ_test::HybridRun r(model_of(crush_deck(c), "crush"));
         const int plate = body_index(r.model, "/Rig/Plate");
-        const double E0 = 0.5 * c.mass * c.v0 * c.v0;
-        Extremes x;
-        double highest = 0;
+        double lowest = 0, highest = 0;
         bool left = false;
         const auto steps = static_cast<long>(std::llround(c.t_end / c.h));
         for (long i = 0; i < steps && !r.fe.failed; ++i) {
             r.step();
             const double e = occ::solver::contact::contact_energy(r.cs);
-            double held = 0;
-            for (const auto& slot : r.cs.fe_slots) held += slot.penalty.energy;
-            x.lowest = std::min(x.lowest, e / E0);
-            x.potential = std::max(x.potential, held / E0);
+            lowest = std::min(lowest, e);
             highest = std::max(highest, e);
             if (c.L - r.mb.body_pos[static_cast<size_t>(plate)].z() < -1e-3 && highest > 0) {
                 left = true;
                 break;
             }
         }
+        const double E0 = 0.5 * c.mass * c.v0 * c.v0;
         EXPECT_FALSE(r.fe.failed);
         EXPECT_TRUE(left) << "the plate did not leave the block (h " << h << ")";
-        EXPECT_GT(x.potential, 1e-3) << "the contact never loaded";
-        return x;
+        EXPECT_GT(highest, 1e-4 * E0) << "the contact never loaded";
+        return lowest / E0;
     };
-    const Extremes coarse = run(2e-5), fine = run(5e-6);
-    const double overdraw = -(4 * fine.lowest - coarse.lowest) / 3;
-    const double potential = (4 * fine.potential - coarse.potential) / 3;
+    const double coarse = lowest_energy(2e-5), fine = lowest_energy(5e-6);
+    const double law = (4 * fine - coarse) / 3;
     const std::string t = occ_test::current_test();
-    occ_test::record(t, "overdraw at h -> 0 / the springs' fullest potential", overdraw / potential, 1, "-");
-    EXPECT_LT(overdraw, potential) << "lowest contact energy / E0: " << coarse.lowest << " at h 2e-5, " << fine.lowest
-                                   << " at 5e-6; potential " << coarse.potential << ", " << fine.potential;
-    EXPECT_GT(fine.lowest - coarse.lowest, 0) << "the coupling's overdraw should shrink with the step";
+    std::printf("lowest contact energy / E0: %.3g at h 2e-5, %.3g at 5e-6, %.3g at h -> 0\n", coarse, fine, law);
+    occ_test::record(t, "-(lowest contact energy) / impact energy, at h -> 0", std::max(-law, 0.0), 1e-3, "relative");
+    EXPECT_GT(law, -1e-3) << "lowest contact energy / E0: " << coarse << " at h 2e-5, " << fine << " at 5e-6";
 }
 
 // A Cowper-Symonds foam's modulus follows its strain rate, which jumps from cycle to cycle in
-// the struck elements (x 20 at 100 1/s): the penalty's k falls and rises again many times in one
-// impact. Applied in increments the penalty lost its force at every fall for good, and the plate
-// sank 9.8 mm into the 50 mm block, the contact absorbing 0.97 of its energy. With the total form
-// while the node goes in (penalty_force) no node goes deeper than one element's share of the
-// crush (as the elastic block's), and the plate leaves.
-TEST(ContactMbFe, ElementPenaltyHoldsARateStiffenedFoam) {
+// the struck elements (x 20 at 100 1/s). While the penalty followed the elements' stiffness, its
+// k fell and rose again many times in one impact: applied in increments it lost its force at
+// every fall for good, and the plate sank 9.8 mm into the 50 mm block and stopped dead. With k
+// from the cycle's step (contact_fe.hpp) the springs are elastic: the plate leaves, and the
+// deepest node is the springs' own compression under the plate's peak force. Each top node's
+// k = s m / dt^2 is proportional to its mass, so to its share of the face, and a uniform pressure
+// compresses every spring alike: F_max / sum(k). Bound at 1.5 times that for the uneven pressure
+// of a crushing block (edge and corner nodes, the elements' shear).
+TEST(ContactMbFe, PenaltyHoldsARateStiffenedFoam) {
     Crush c;
     c.chr = "";
     c.foam_attrs = "RATE_MODEL=\"COWPER_SYMONDS\" RATE_D=\"0.1\" RATE_P=\"2.3\"";
     const Measured m = run_crush(c);
     ASSERT_TRUE(m.left) << "the plate did not leave the block";
-    const double share = m.x_max / c.n;
-    EXPECT_LT(m.penetration_max, share) << "deepest node " << m.penetration_max << " m, crush " << m.x_max << " m";
-    std::printf("crush %.4g m, deepest node %.4g m, plate out at %.4g m/s\n", m.x_max, m.penetration_max, m.v_out);
-    occ_test::record(occ_test::current_test(), "deepest node / one element's share of the crush", m.penetration_max / share, 1, "-");
+    const double uniform = m.F_max / m.penalty_k;
+    std::printf("crush %.4g m, deepest node %.4g m, uniform compression %.4g m, plate out at %.4g m/s\n", m.x_max,
+                m.penetration_max, uniform, m.v_out);
+    EXPECT_LT(m.penetration_max, 1.5 * uniform);
+    occ_test::record(occ_test::current_test(), "deepest node / the springs' uniform compression at the peak force",
+                     m.penetration_max / uniform, 1.5, "-");
 }
 
 // The penalty's law by itself (penalty_force), on prescribed stiffness and penetration paths.
@@ -526,39 +528,33 @@ TEST(ContactPenalty, StiffnessFallingAndRisingAgainRecoversTheForce) {
 
 // Any stiffness and penetration paths (pseudo-random, reproducible; k jumping x 0.2 .. x 4.5 every
 // step): over each contact episode, from the first touch to the node's leaving, the forces never
-// give back more work than they took, but for what the law grants by construction: the
-// potential a k rising under a node going in adds (the total form there), and one cycle's
-// overdraw each time the spring runs out coming out (k' dd^2 / 8, contact_fe.cpp). What is
-// checked is that coming out never creates energy: every unloading step returns at most what
-// the spring holds.
-TEST(ContactPenalty, ComingOutNeverGivesBackMoreThanItHeld) {
+// give back more work than they took, but one cycle's overdraw each time the spring runs out
+// (k' dd^2 / 8 with the k of the last force, contact_fe.cpp).
+TEST(ContactPenalty, NeverGivesBackMoreThanItTook) {
     using namespace penalty_law;
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(0, 1);
-    double worst = 0, granted_total = 0;
+    double worst = 0;
+    int ran_out = 0;
     for (int e = 0; e < 400; ++e) {
         PenaltyHistory p;
-        double work = 0, f_prev = 0, k_prev = 0, x = 0, granted = 0, lowest = 0;
+        double work = 0, f_prev = 0, k_prev = 0, x = 0, allowance = 0, lowest = 0;
         const double dd = 1e-5 * (0.2 + u(rng));
         for (int i = 0; i < 5000; ++i) {
             const double k = 1e5 * std::exp(3 * (u(rng) - 0.5));
             const double step = dd * (u(rng) < 0.55 ? 1 : -1);
             const double x_new = x + step;
             if (x_new <= 0) break;   // apart: the episode ends (update_slot resets the history)
-            const double held = p.energy;
             const double f = penalty_force(p, k, x_new);
-            const double w = 0.5 * (f_prev + f) * step;
-            work += w;
-            if (step > 0) granted += std::max(0.0, p.energy - held - w);          // the loading's potential
-            if (step < 0 && p.energy == 0 && f_prev > 0) granted += k_prev * dd * dd / 8;   // ran out
-            lowest = std::min(lowest, work + granted);
+            work += 0.5 * (f_prev + f) * step;
+            if (p.energy == 0 && f_prev > 0) allowance += k_prev * dd * dd / 8, ++ran_out;
+            lowest = std::min(lowest, work + allowance);
             f_prev = f, k_prev = k, x = x_new;
         }
         worst = std::min(worst, lowest);
-        granted_total += granted;
     }
-    EXPECT_GE(worst, 0) << "an unloading gave back more than the spring held";
-    EXPECT_GT(granted_total, 0) << "the paths never loaded against a rising k: the check is empty";
+    std::printf("the spring ran out %d times\n", ran_out);
+    EXPECT_GE(worst, 0) << "an episode gave back more than it took, beyond one cycle's overdraw";
 }
 
 namespace {

@@ -242,17 +242,11 @@ void runs_and_balances_its_energy(const LgiRun& r, const std::string& test) {
     for (double c : contact) contact_low = std::min(contact_low, c);
     occ_test::record(test, "energy balance error / impact energy", worst / E0, 5e-3, "relative");
     occ_test::record(test, "-(lowest hourglass energy) / impact energy", -hg_low / E0, 1e-3, "relative");
-    occ_test::record(test, "-(contact energy at the end) / impact energy", -contact.back() / E0, 1e-2, "relative");
+    occ_test::record(test, "-(lowest contact energy) / impact energy", -contact_low / E0, 1e-3, "relative");
     EXPECT_LT(worst, 5e-3 * E0);
-    // the hourglass control gives back no more than it took
+    // neither the hourglass control nor the contacts give back more than they took
     EXPECT_GT(hg_low, -1e-3 * E0);
-    // The element penalty gives back no more than its springs held, but the potential a stiffness
-    // rising under a loaded node adds (contact_fe.hpp penalty_force): the arm foam densifies under
-    // the plate, k x 100. That potential is returned as the plates leave; over the run it may not
-    // exceed the 1 % for a contact's energy error (measured 0.45 %; the transient, while
-    // the plates still press, 2.2 %: printed, not bounded).
-    std::printf("contact energy: lowest %.3g J, at the end %.3g J (impact %.4g J)\n", contact_low, contact.back(), E0);
-    EXPECT_GT(contact.back(), -1e-2 * E0);
+    EXPECT_GT(contact_low, -1e-3 * E0);
 }
 
 // Momentum: the impactor (probe and plates, one rigid body along y) loses exactly the impulse
@@ -354,10 +348,13 @@ TEST(DotsidLgi, PlausibleWhateverTheCalibration) {
 // pelvis does not move), the 9.9 kg impactor at 3.5 m/s loses exactly the contact's impulse
 // (1 %, the outputs' trapezoidal rule) and leaves slower than it came (the foam's hysteresis:
 // the rebound speed below the impact speed), the energy balance within 0.5 % of the impact
-// energy.
+// energy. The outputs are taken at every multibody step here (the deck's 0.1 ms would sample
+// the first touch's two-cycle spike, as the face brings the skin's nodes to its speed, as if it
+// lasted 0.1 ms: 1.9 % of the impulse).
 TEST(DotsidPelvisComponent, ImpactorLosesTheContactsImpulseAndReboundsSlower) {
     const std::string deck = kSource + "/decks/components/pelvis_35.xml";
-    const solver::Model model = compile_deck(deck);
+    solver::Model model = compile_deck(deck);
+    model.control.output_step = model.control.time_step;
     const fs::path out = fs::temp_directory_path() / ("occ_pelvis35_" + std::to_string(::getpid()) + ".h5");
     solver::RunResult result;
     {
