@@ -157,6 +157,16 @@
     <DEFINE VAR_NAME="TB_IXZ" VALUE="-(#TS_M*(#TS_CGX - #TB_X)*(#TS_CGZ - #TB_Z) + #JA_M*(#JA_X - #TB_X)*(#Z_C - #TB_Z))" DESCRIPTION="product of inertia (tensor entry) of the offset parts"/>
   </GROUP_DEFINE>
 
+  <!-- The damper axis (the thoracic spine frame's x = DMP_X, z = Z_C) in the seat frame, in the
+       reference position: the thoracic spine's origin, the thorax-lumbar adaptor, at
+       (LUMB_X, 0, H_POINT_Z + LUMB_Z + LUMB_L), the spine TORSO_BACK back about y (docs/dotsid.md
+       sections 3 and 4); y is the spine frame's. Where the component tests aim
+       (decks/components/damper_component.xml, thorax_component.xml). -->
+  <GROUP_DEFINE NAME="Damper axis in the seat frame">
+    <DEFINE VAR_NAME="DMP_AXIS_X" VALUE="#LUMB_X + #DMP_X*cos(#TORSO_BACK) - #Z_C*sin(#TORSO_BACK)"/>
+    <DEFINE VAR_NAME="DMP_AXIS_Z" VALUE="#H_POINT_Z + #LUMB_Z + #LUMB_L + #DMP_X*sin(#TORSO_BACK) + #Z_C*cos(#TORSO_BACK)"/>
+  </GROUP_DEFINE>
+
   <!-- Sensor positions (body frames), shared by the decks' OUTPUT_BODY elements -->
   <GROUP_DEFINE NAME="Sensor positions">
     <DEFINE VAR_NAME="RIB_ACC_DZ" VALUE="0.060" DESCRIPTION="upper / lower rib accelerometers above / below the damper clevis, m"/>

@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   The hybrid multibody / finite-element DoTSID (thesis chapter 3): the multibody skeleton of
-  dotsid_skeleton.xml with FE parts supported on its bodies. Include it at the root of a load
+  dotsid_skeleton.xml and dotsid_rib_cage.xml with FE parts supported on its bodies. The foam
+  curves (dotsid_foams.xml) and the rib pads (dotsid_rib_pads.xml) are files of their own: the
+  thorax component test (decks/components/thorax_component.xml) takes them without the rest. Include it at the root of a load
   case deck, then dotsid_mb_sensors.xml (the same sensors and criteria as the multibody dummy).
   System /DoTSID; frames and positioning as the multibody dummy's (docs/dotsid.md sections 1
   to 4); the FE parts, their materials and what is still left out: docs/dotsid.md section 9.
@@ -16,49 +18,11 @@
 <MADYMO_INCLUDE RELEASE="R2021">
   <INCLUDE FILE="dotsid_defines.xml"/>
 
-  <GROUP_DEFINE NAME="Hybrid parts">
-    <DEFINE VAR_NAME="PELVIS_SETTLE_TIME" VALUE="0.05" REDEFINE="IGNORE" DESCRIPTION="pre-stressed start of the pelvis flesh, s: four periods of its sag on the bone and the bench (docs/dotsid.md 9)"/>
-    <DEFINE VAR_NAME="FOAM_RATE_FILTER" VALUE="2.5e-4" REDEFINE="IGNORE" DESCRIPTION="time constant of the foams' strain-rate filter, s: a 640 Hz corner, above the criteria's FIR100 / CFC180 bands (docs/dotsid.md 9.2)"/>
-    <DEFINE VAR_NAME="FOAM_FRIC" VALUE="0.3" REDEFINE="IGNORE" DESCRIPTION="friction between the arm foam and the rib pads (foam on foam through the jacket's fabric)"/>
-  </GROUP_DEFINE>
-
-  <!-- Foam reference curves (thesis figure B.3: linear elastic, plateau, densification):
-       nominal stress (Pa) against logarithmic strain, compression negative. Quasi-static:
-       the rate models scale them (thesis B.33, B.34). Numbers and reasons: docs/dotsid.md 9.2. -->
-  <FUNCTION.XY NAME="ArmFoam_fun">
-    <TABLE TYPE="XY_PAIR"><![CDATA[
-      | XI YI |
-      -3.0  -20.0e6
-      -2.3  -2.0e6
-      -1.8  -0.20e6
-      -1.2  -40e3
-      -0.05 -15e3
-       0     0
-    ]]></TABLE>
-  </FUNCTION.XY>
-  <FUNCTION.XY NAME="RibPad_fun">
-    <TABLE TYPE="XY_PAIR"><![CDATA[
-      | XI YI |
-      -2.5  -10.0e6
-      -1.8  -1.0e6
-      -1.0  -0.15e6
-      -0.05 -50e3
-       0     0
-    ]]></TABLE>
-  </FUNCTION.XY>
-  <FUNCTION.XY NAME="PelvisFlesh_fun">
-    <TABLE TYPE="XY_PAIR"><![CDATA[
-      | XI YI |
-      -2.3  -1.0e6
-      -1.5  -0.10e6
-      -0.8  -15e3
-      -0.05 -5e3
-       0     0
-    ]]></TABLE>
-  </FUNCTION.XY>
+  <INCLUDE FILE="dotsid_foams.xml"/>
 
   <SYSTEM.MODEL ID="1" NAME="DoTSID" DESCRIPTION="hybrid DoTSID, 50th percentile male, seated reference position">
     <INCLUDE FILE="dotsid_skeleton.xml"/>
+    <INCLUDE FILE="dotsid_rib_cage.xml"/>
 
     <!-- ========================= lower torso: pelvis flesh and skin ========================= -->
     <FE_MODEL ID="1" NAME="Pelvis_fem">
@@ -79,17 +43,7 @@
     <INITIAL.FE_MODEL FE_MODEL="Pelvis_fem" SETTLE_TIME="#PELVIS_SETTLE_TIME"/>
 
     <!-- ============================ upper torso: left rib pads ============================ -->
-    <FE_MODEL ID="2" NAME="RibPads_fem">
-      <CRDSYS_OBJECT_1.MB BODY="Ribs_L_bod"/>
-      <INCLUDE FILE="mesh/rib_pads.xml"/>
-      <!-- RibPads: FOAM, Johnson-Cook D = 15, p = 2 (table F1) -->
-      <MATERIAL.FOAM ID="1" NAME="RibPads_mat" DENSITY="123" LOAD_FUNC="RibPad_fun" HYS_MODEL="2"
-                     RATE_MODEL="JOHNSON_COOK" RATE_D="15" RATE_P="2" RATE_FILTER="#FOAM_RATE_FILTER"/>
-      <PROPERTY.SOLID8 ID="1" NAME="RibPads_prp" FULL_INT="ON"/>
-      <PART ID="1" NAME="RibPads_prt" MATERIAL="RibPads_mat" PROPERTY="RibPads_prp"/>
-      <GROUP_FE NAME="RibPads_grp" PART_LIST="RibPads_prt"/>
-      <SUPPORT NAME="RibPads_sup" BODY="Ribs_L_bod" GROUP_LIST="RibPads_inner_nod"/>
-    </FE_MODEL>
+    <INCLUDE FILE="dotsid_rib_pads.xml"/>
 
     <!-- ============================ upper torso: left arm foam ============================ -->
     <FE_MODEL ID="3" NAME="ArmFoam_L_fem">

@@ -48,6 +48,7 @@
 
   <SYSTEM.MODEL ID="1" NAME="DoTSID" DESCRIPTION="multibody DoTSID, 50th percentile male, seated reference position">
     <INCLUDE FILE="dotsid_skeleton.xml"/>
+    <INCLUDE FILE="dotsid_rib_cage.xml"/>
     <INCLUDE FILE="dotsid_mb_surfaces.xml"/>
   </SYSTEM.MODEL>
 </MADYMO_INCLUDE>

@@ -1,9 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  The DoTSID's multibody skeleton: the 18 bodies, joints, restraints and Kelvin elements of
-  system /DoTSID (dotsid-data.md section 2, thesis appendix F table F1). Included inside the
-  SYSTEM.MODEL of the multibody dummy (dotsid_mb_dummy.xml) and of the hybrid dummy
-  (dotsid_dummy.xml), after dotsid_defines.xml. The bodies that carry FE parts in the hybrid
+  The DoTSID's multibody skeleton: bodies and joints 1 to 16 of system /DoTSID (dotsid-data.md
+  section 2, thesis appendix F table F1), with their restraints and Kelvin elements; the rib
+  cage assembly (bodies 17, 18) is dotsid_rib_cage.xml, included right after this file, so
+  that the damper component test (decks/components/damper_component.xml) can strike the
+  damper unit without the ribs on it. Included inside the SYSTEM.MODEL of the multibody dummy
+  (dotsid_mb_dummy.xml) and of the hybrid dummy (dotsid_dummy.xml), after dotsid_defines.xml,
+  and by the component tests (decks/components/). The bodies that carry FE parts in the hybrid
   dummy are COMPENSATE="ON": their MASS, CENTRE_OF_GRAVITY and INERTIA are the segment's,
   FE included (without FE parts the same body). docs/dotsid.md sections 1, 2 and 5.
 -->
@@ -49,12 +52,6 @@
   <!-- 16 damper rod end: origin on the clevis pin -->
   <BODY.RIGID ID="16" NAME="DamperRod_bod" MASS="#DMP_M" CENTRE_OF_GRAVITY="0 #ROD_CGY 0"
               INERTIA="#ROD_IT #ROD_IA #ROD_IT 0 0 0"/>
-  <!-- 17 left side ribs (the rib cage less the sternum ballast): origin on the clevis pin -->
-  <BODY.RIGID ID="17" NAME="Ribs_L_bod" COMPENSATE="ON" MASS="#RB_M"
-              CENTRE_OF_GRAVITY="(#RB_X - #DMP_X) (-#DMP_Y0 - #DMP_L) 0"
-              INERTIA="#RB_IXX #RB_IYY #RB_IZZ 0 0 0"/>
-  <!-- 18 sternum ballast: origin on its centre of gravity -->
-  <BODY.RIGID ID="18" NAME="Sternum_bod" MASS="#ST_M" CENTRE_OF_GRAVITY="0 0 0" INERTIA="#ST_IXX #ST_IYY #ST_IZZ 0 0 0"/>
 
   <!-- ================================= joints ================================= -->
   <!-- 1 lower torso to the reference space: the H-point H_POINT_Z above the seat -->
@@ -132,16 +129,6 @@
     <CRDSYS_OBJECT_1.MB BODY="Damper_bod" POS="0 #DMP_L 0" ORIENT="Axis_y_ori"/>
     <CRDSYS_OBJECT_2.MB BODY="DamperRod_bod" ORIENT="Axis_y_ori"/>
   </JOINT.TRAN>
-  <!-- 17 left side ribs on the clevis pin, about the vertical axis -->
-  <JOINT.REVO ID="17" NAME="Ribs_L_jnt">
-    <CRDSYS_OBJECT_1.MB BODY="DamperRod_bod" ORIENT="Axis_z_ori"/>
-    <CRDSYS_OBJECT_2.MB BODY="Ribs_L_bod" ORIENT="Axis_z_ori"/>
-  </JOINT.REVO>
-  <!-- 18 sternum ballast, FREE to the thoracic spine, resisted by Sternum_res -->
-  <JOINT.FREE ID="18" NAME="Sternum_jnt">
-    <CRDSYS_OBJECT_1.MB BODY="Thorax_bod" POS="#ST_X 0 #Z_C"/>
-    <CRDSYS_OBJECT_2.MB BODY="Sternum_bod"/>
-  </JOINT.FREE>
 
   <!-- =============================== positioning =============================== -->
   <INITIAL.JOINT_POS JOINT="Pelvis_jnt" D1="#POS_PELVIS_X" D2="#POS_PELVIS_Y" D3="#POS_PELVIS_Z"
@@ -326,42 +313,6 @@
         0.3   500
     ]]></TABLE>
   </FUNCTION.XY>
-  <FUNCTION.XY NAME="Ribs_rot_fun" DESCRIPTION="ribs on the clevis pin: 500 N m/rad, 1500 beyond 0.2 rad">
-    <TABLE TYPE="XY_PAIR"><![CDATA[
-      | XI YI |
-       -0.4  -400
-       -0.2  -100
-        0       0
-        0.2   100
-        0.4   400
-    ]]></TABLE>
-  </FUNCTION.XY>
-  <FUNCTION.XY NAME="Sternum_tra_fun" DESCRIPTION="sternum translations: 2e4 N/m, 1e5 beyond 30 mm">
-    <TABLE TYPE="XY_PAIR"><![CDATA[
-      | XI YI |
-       -0.05  -2600
-       -0.03   -600
-        0         0
-        0.03    600
-        0.05   2600
-    ]]></TABLE>
-  </FUNCTION.XY>
-  <FUNCTION.XY NAME="Sternum_rot_fun" DESCRIPTION="sternum rotations: 50 N m/rad">
-    <TABLE TYPE="XY_PAIR"><![CDATA[
-      | XI YI |
-       -1  -50
-        0    0
-        1   50
-    ]]></TABLE>
-  </FUNCTION.XY>
-  <FUNCTION.XY NAME="AntiSag_fun" DESCRIPTION="anti-sag coil spring: 3000 N/m">
-    <TABLE TYPE="XY_PAIR"><![CDATA[
-      | XI YI |
-       -0.02  -60
-        0       0
-        0.02   60
-    ]]></TABLE>
-  </FUNCTION.XY>
   <!-- rib damper: parallel coil spring with end stops (compression stroke 50 mm,
        extension 10 mm), and a degressive hydraulic damping force -->
   <FUNCTION.XY NAME="Damper_spring_fun" DESCRIPTION="force against elongation (tension +): 5e3 N/m, stops 2e5 then 1e6 N/m">
@@ -407,10 +358,6 @@
   <CHARACTERISTIC.LOAD NAME="Ankle_chr" LOAD_FUNC="Ankle_fun" DAMP_COEF="0.5"/>
   <CHARACTERISTIC.LOAD NAME="Leg_stop_chr" LOAD_FUNC="Leg_stop_fun"/>
   <CHARACTERISTIC.LOAD NAME="Damper_rot_chr" LOAD_FUNC="Damper_rot_fun" DAMP_COEF="5"/>
-  <CHARACTERISTIC.LOAD NAME="Ribs_rot_chr" LOAD_FUNC="Ribs_rot_fun" DAMP_COEF="2"/>
-  <CHARACTERISTIC.LOAD NAME="Sternum_tra_chr" LOAD_FUNC="Sternum_tra_fun" DAMP_COEF="20"/>
-  <CHARACTERISTIC.LOAD NAME="Sternum_rot_chr" LOAD_FUNC="Sternum_rot_fun" DAMP_COEF="0.2"/>
-  <CHARACTERISTIC.LOAD NAME="AntiSag_chr" LOAD_FUNC="AntiSag_fun" DAMP_COEF="5"/>
   <CHARACTERISTIC.LOAD NAME="Damper_chr" LOAD_FUNC="Damper_spring_fun" DAMP_VEL_FUNC="Damper_damp_fun"/>
 
   <!-- ============================== restraints ============================== -->
@@ -445,20 +392,12 @@
   <RESTRAINT.JOINT_STOP NAME="Knee_R_stop" JOINT="Knee_R_jnt" DOF="R1" MIN="-1.4" MAX="0.6" CHAR="Leg_stop_chr"/>
   <RESTRAINT.JOINT_STOP NAME="Ankle_L_stop" JOINT="Ankle_L_jnt" DOF="R1" MIN="-0.35" MAX="0.35" CHAR="Leg_stop_chr"/>
   <RESTRAINT.JOINT_STOP NAME="Ankle_R_stop" JOINT="Ankle_R_jnt" DOF="R1" MIN="-0.35" MAX="0.35" CHAR="Leg_stop_chr"/>
-  <!-- thorax: damper mount rotations, ribs on the clevis pin, sternum ballast -->
+  <!-- thorax: damper mount rotations (the ribs' and the sternum's: dotsid_rib_cage.xml) -->
   <RESTRAINT.JOINT NAME="Damper_res" JOINT="Damper_jnt" Q1_CHAR="Damper_rot_chr" Q2_CHAR="Damper_rot_chr" Q3_CHAR="Damper_rot_chr"/>
-  <RESTRAINT.JOINT NAME="Ribs_L_res" JOINT="Ribs_L_jnt" Q1_CHAR="Ribs_rot_chr"/>
-  <RESTRAINT.JOINT NAME="Sternum_res" JOINT="Sternum_jnt" Q1_CHAR="Sternum_tra_chr" Q2_CHAR="Sternum_tra_chr" Q3_CHAR="Sternum_tra_chr"
-                   Q4_CHAR="Sternum_rot_chr" Q5_CHAR="Sternum_rot_chr" Q6_CHAR="Sternum_rot_chr"/>
   <!-- rib damper unit: spring and damper in parallel along the stroke, mount to clevis pin -->
   <RESTRAINT.KELVIN NAME="Damper_kel" CHAR="Damper_chr" LENGTH_0="#DAMPER_L0">
     <POINT_OBJECT_1.MB BODY="Damper_bod" POS="0 0 0"/>
     <POINT_OBJECT_2.MB BODY="DamperRod_bod" POS="0 0 0"/>
-  </RESTRAINT.KELVIN>
-  <!-- anti-sag spring, shoulder plate to sternum -->
-  <RESTRAINT.KELVIN NAME="AntiSag_kel" CHAR="AntiSag_chr" LENGTH_0="#ANTISAG_L0">
-    <POINT_OBJECT_1.MB BODY="Thorax_bod" POS="#AS_X 0 (#TSPINE_L - #AS_DZ)"/>
-    <POINT_OBJECT_2.MB BODY="Sternum_bod" POS="0 0 #AS_ST_Z"/>
   </RESTRAINT.KELVIN>
 
 </MADYMO_INCLUDE>

@@ -369,6 +369,7 @@ private:
             } else if (k == "INITIAL.JOINT_STATUS") {
                 jt.locked = ix_.str(*r, "STATUS") == "LOCK";
                 lock_record_[ji] = jt.locked ? r : nullptr;
+                lock_by_load_case_[ji] = jt.locked && &s == &ix_.deck().root;
             } else {
                 Motion mo;
                 mo.joint = ji;
@@ -1000,6 +1001,13 @@ private:
 
     void check_not_locked(const Record& r, int ji) {
         if (!m_.joints[static_cast<size_t>(ji)].locked) return;
+        if (lock_by_load_case_[ji]) {
+            // A load case holds an included system's joint from the root (a component test's
+            // fixture): the system's own restraint on it stays, inert while the joint is locked.
+            warn(r, "JOINT", "the joint is locked by the load case's INITIAL.JOINT_STATUS STATUS=\"LOCK\" (" +
+                                 ix_.deck().where(*lock_record_.at(ji)) + "): this restraint does nothing while it is locked");
+            return;
+        }
         ix_.fail(r, "JOINT", "the joint is locked by INITIAL.JOINT_STATUS STATUS=\"LOCK\" (" +
                                  ix_.deck().where(*lock_record_.at(ji)) +
                                  "): it cannot move, so a restraint on it does nothing; remove the restraint or the lock");
@@ -1287,6 +1295,7 @@ private:
     FeGroups fe_groups_;
     std::map<std::pair<int, int>, int> combined_index_;   // (master, slave characteristic) -> COMBINED
     std::unordered_map<int, const Record*> lock_record_;   // joint -> its INITIAL.JOINT_STATUS LOCK
+    std::unordered_map<int, bool> lock_by_load_case_;      // joint -> locked from the root (a load case's fixture)
 };
 
 }  // namespace

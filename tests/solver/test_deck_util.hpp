@@ -53,6 +53,23 @@ inline double max_abs(const std::vector<double>& v) {
     return m;
 }
 
+// The trapezoidal rule over sampled values (an impulse from a sampled force).
+inline double trapezoid(const std::vector<double>& t, const std::vector<double>& y) {
+    double s = 0;
+    for (std::size_t i = 1; i < t.size(); ++i) s += 0.5 * (t[i] - t[i - 1]) * (y[i] + y[i - 1]);
+    return s;
+}
+
+// The first sample from which |x| stays above `level` for `hold` samples (1e9: never).
+inline double onset(const std::vector<double>& t, const std::vector<double>& x, double level, int hold = 3) {
+    for (std::size_t i = 0; i + static_cast<std::size_t>(hold) <= x.size(); ++i) {
+        bool above = true;
+        for (int k = 0; k < hold; ++k) above = above && std::abs(x[i + static_cast<std::size_t>(k)]) > level;
+        if (above) return t[i];
+    }
+    return 1e9;
+}
+
 // A FUNCTION.XY as deck text; rows "x y\n x y\n".
 inline std::string function(const std::string& name, const std::string& rows) {
     return "  <FUNCTION.XY NAME=\"" + name + "\"><TABLE TYPE=\"XY_PAIR\">| XI YI |\n" + rows + "</TABLE></FUNCTION.XY>\n";

@@ -26,10 +26,12 @@
 #include "solver/model/compile.hpp"
 #include "solver/simulation.hpp"
 #include "support/verification.hpp"
+#include "test_deck_util.hpp"
 
 namespace fs = std::filesystem;
 using namespace occ;
 using occ::solver::Vec3;
+using occ::solver::testing::onset;
 
 namespace {
 
@@ -213,16 +215,6 @@ const LgiRun& lgi_run() {
         return run;
     }();
     return r;
-}
-
-// The first sample from which |x| stays above `level` for `hold` samples.
-double onset(const std::vector<double>& t, const std::vector<double>& x, double level, int hold = 3) {
-    for (std::size_t i = 0; i + static_cast<std::size_t>(hold) <= x.size(); ++i) {
-        bool above = true;
-        for (int k = 0; k < hold; ++k) above = above && std::abs(x[i + static_cast<std::size_t>(k)]) > level;
-        if (above) return t[i];
-    }
-    return 1e9;
 }
 
 }  // namespace

@@ -135,6 +135,26 @@ TEST(RestraintErrors, RestraintOnALockedJoint) {
     expect_error(s, "NAME=\"six\"", "RESTRAINT.SIX_DOF \"six\": JOINT=\"Rail\": ", {"locked"});
 }
 
+// A load case that holds an included system's joint from the root (a component test's fixture,
+// decks/components/thorax_component.xml) keeps the system's restraint on it, inert, with a
+// warning naming both lines: the load case does not have to edit the dummy's file.
+TEST(RestraintErrors, RestraintOnAJointTheLoadCaseLocks) {
+    const std::string t = deck(R"(
+    <RESTRAINT.JOINT NAME="r" JOINT="Hinge" Q1_CHAR="ok"/>)",
+                               R"(  <INITIAL.JOINT_STATUS JOINT="/S/Hinge" STATUS="LOCK"/>)");
+    occ::parser::Deck d = occ::parser::read_deck_text(t, "t.xml");
+    occ::parser::DeckIndex ix(d);
+    const occ::solver::Model m = occ::solver::compile(ix);
+    const std::string where = "(t.xml:" + std::to_string(line_of(t, "<INITIAL.JOINT_STATUS")) + ")";
+    bool warned = false;
+    for (const auto& w : m.warnings)
+        warned = warned || (w.rfind("t.xml:" + std::to_string(line_of(t, "NAME=\"r\"")) + ": RESTRAINT.JOINT \"r\"", 0) == 0 &&
+                            w.find(where) != std::string::npos && w.find("does nothing") != std::string::npos);
+    EXPECT_TRUE(warned);
+    ASSERT_EQ(m.restraints.size(), 1u);
+    EXPECT_TRUE(m.joints[static_cast<size_t>(m.restraints[0].joint)].locked);
+}
+
 TEST(RestraintErrors, CharacteristicForACoordinateTheJointDoesNotHave) {
     const std::string t = deck(R"(
     <RESTRAINT.JOINT NAME="r" JOINT="Hinge" Q1_CHAR="ok" Q2_CHAR="ok"/>)");
