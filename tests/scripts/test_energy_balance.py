@@ -59,8 +59,9 @@ def fe_decks():
             if os.sep + "malformed" + os.sep in p:
                 continue
             # the hybrid DoTSID's load cases are a minute each: their balance is asserted by
-            # tests/solver/test_dotsid_hybrid.cpp (DotsidLgi.RunsAndBalancesItsEnergy)
-            if os.path.join(src, "decks", "lgi") in p:
+            # tests/solver/test_dotsid_hybrid.cpp (DotsidLgi.RunsAndBalancesItsEnergy) and
+            # tests/solver/test_dotsid_ebs.cpp (the EBS decks)
+            if os.path.join(src, "decks", "lgi") in p or os.path.join(src, "decks", "ebs") in p:
                 continue
             with open(p, errors="replace") as f:
                 text = f.read()
