@@ -67,6 +67,10 @@ EbsRun run(const std::string& deck_file, const std::string& label, double mass =
         parser::DeckIndex ix(deck);
         r.model = solver::compile(ix);
     }
+    // Outputs at every multibody step: the momentum check integrates the contact forces, and the
+    // deck's 0.1 ms would sample the first touch's two-cycle spike (the plates bringing the
+    // surface nodes to their speed) as if it lasted 0.1 ms.
+    r.model.control.output_step = r.model.control.time_step;
     for (const auto& b : r.model.bodies)
         if (b.name == "/EBS/Impactor_bod") r.mass = b.mass;
     std::string stem = label;
@@ -108,8 +112,8 @@ std::size_t onset(const std::vector<double>& x, double level, int hold = 3) {
 
 // Momentum: the impactor (one rigid body on a frictionless rail, no gravity along it) loses
 // exactly the impulse of its plates' contacts (OUTPUT_CONTACT: the force on the dummy's nodes;
-// the impactor feels its opposite), to 1 % (the outputs sampled every 0.1 ms, the trapezoidal
-// rule over them, as DotsidLgi's check).
+// the impactor feels its opposite), to 1 % (the outputs sampled at every multibody step, the
+// trapezoidal rule over them).
 void impactor_loses_the_contacts_impulse(const EbsRun& r, const std::string& test) {
     const std::vector<double> t = r.file->time(), v = r.file->component("Impactor_vel", "Y");
     double impulse = 0;
