@@ -196,16 +196,23 @@ double node_step(double m, double dt_e, double k, double c) {
 }
 
 // Contact tangent and damping of a node of area A under the characteristic ci (-1: the
-// penalty) at penetration d, for the step bound. The penalty s m / dt^2 depends on the cycle's
-// own step dt: it is stable where 4 dt^2 / dt_e^2 + s <= 4 (the central difference's bound),
-// dt <= dt_e sqrt(1 - s / 4), which node_step gives for the spring k = m 4 s / ((4 - s) dt_e^2)
-// (contact_fe.hpp).
-void node_spring(const Model& model, const Contact& C, int ci, double A, double m, double dt_e, double d, double& k,
-                 double& c) {
+// penalty) at penetration d, for the step bound. The penalty is the one applied, s m / dt_pen^2
+// with its damping 2 zeta sqrt(k m), where dt_pen is known (> 0); before the cycles are chosen
+// (init_fe_contact_steps, dt_pen 0) it is the spring that, undamped, gives node_step the step the
+// damped penalty made for that very step allows: 4 x^2 + s + 4 zeta sqrt(s) <= 4, x = dt / dt_e
+// (the central difference with a damper on the lagged velocity; review, session 8), that is
+// k / m = (4 / dt_e^2) (1 / x^2 - 1).
+void node_spring(const Model& model, const Contact& C, int ci, double A, double m, double dt_e, double d, double dt_pen,
+                 double& k, double& c) {
     c = C.damp_coef;
     if (ci < 0) {
-        k = m * 4 * kPenaltyScale / ((4 - kPenaltyScale) * dt_e * dt_e);
-        c += 2 * kPenaltyDamping * std::sqrt(k * m);
+        if (dt_pen > 0) {
+            k = kPenaltyScale * m / (dt_pen * dt_pen);
+            c += 2 * kPenaltyDamping * std::sqrt(k * m);
+        } else {
+            const double x2 = 1 - kPenaltyScale / 4 - kPenaltyDamping * std::sqrt(kPenaltyScale);
+            k = m * 4 / (dt_e * dt_e) * (1 / x2 - 1);
+        }
         return;
     }
     const Characteristic& ch = model.characteristics[static_cast<size_t>(ci)];
@@ -259,7 +266,8 @@ Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, do
     }
     spring = Spring{};
     // (a bare node, on no element, has no step of its own: its characteristic's spring still bounds it)
-    if (free && m > 0 && (ci >= 0 || std::isfinite(dt_e))) node_spring(model, C, ci, A, m, dt_e, delta, spring.k, spring.c);
+    if (free && m > 0 && (ci >= 0 || std::isfinite(dt_e)))
+        node_spring(model, C, ci, A, m, dt_e, delta, dt_penalty, spring.k, spring.c);
     if (!(Fn > 0)) return Vec3::Zero();   // never pulls
     Vec3 F = Fn * n;
     const Vec3 vt = v_rel - vn * n;
@@ -451,11 +459,14 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
                                   std::abs(best_normal.dot(cs.fe_node_normal[j])),
                                   m_eff, dt_e, dt, penalty_step(cs, ci, dt), any_free, spring);
         if (spring.k + spring.c > 0) {
-            if (!fe.prescribed[static_cast<size_t>(node)]) node_spring_add(cs, node, m_eff, dt_slave, spring.k, spring.c);
+            // both sides free: the spring between them acts on the reduced mass, at least half the
+            // lighter one (review, session 8: two equal cubes went unstable at the one-side bound)
+            const double m_b = master_free && !fe.prescribed[static_cast<size_t>(node)] ? 0.5 * m_eff : m_eff;
+            if (!fe.prescribed[static_cast<size_t>(node)]) node_spring_add(cs, node, m_b, dt_slave, spring.k, spring.c);
             for (int i = 0; i < 4; ++i) {
                 const std::int32_t mn = seg[static_cast<size_t>(i)];
                 const double w = mn >= 0 ? best_hit.w[static_cast<size_t>(i)] : 0;
-                if (w > 0 && !fe.prescribed[static_cast<size_t>(mn)]) node_spring_add(cs, mn, m_eff, dt_seg, w * spring.k, w * spring.c);
+                if (w > 0 && !fe.prescribed[static_cast<size_t>(mn)]) node_spring_add(cs, mn, m_b, dt_seg, w * spring.k, w * spring.c);
             }
         }
         if (F.isZero(0)) continue;
@@ -621,10 +632,12 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
         Spring spring;
         const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_m, v_rel, area, m_eff, dt_e, dt,
                                   penalty_step(cs, ci, dt), any_free, spring);
-        if (spring.k + spring.c > 0)
+        if (spring.k + spring.c > 0) {
+            const double m_b = free_side[0] && free_side[1] ? 0.5 * m_eff : m_eff;   // the reduced mass (as fe_fe_forces)
             for (int i = 0; i < 4; ++i)
                 if (!fe.prescribed[static_cast<size_t>(nodes[i])])
-                    node_spring_add(cs, nodes[i], m_eff, dt_side[i / 2], std::abs(w[i]) * spring.k, std::abs(w[i]) * spring.c);
+                    node_spring_add(cs, nodes[i], m_b, dt_side[i / 2], std::abs(w[i]) * spring.k, std::abs(w[i]) * spring.c);
+        }
         if (F.isZero(0)) continue;
         for (int i = 0; i < 4; ++i) push_force(fe, cs, nodes[i], w[i] * F);
         resultant += F;
@@ -722,10 +735,12 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
                 if (fe.prescribed[n] || !(m > 0)) continue;                                   // it does not integrate
                 if (pair.characteristic < 0 && !std::isfinite(std::min(dt_own, dt_master))) continue;   // no penalty
                 double k, c;
-                node_spring(model, C, pair.characteristic, S.area[j], m, std::min(dt_own, dt_master), 0.0, k, c);
-                // the slave node on its own elements, and the free master nodes on theirs under the same spring
-                bound = std::min(bound, node_step(m, dt_own, k, c));
-                if (std::isfinite(dt_master)) bound = std::min(bound, node_step(m, dt_master, k, c));
+                node_spring(model, C, pair.characteristic, S.area[j], m, std::min(dt_own, dt_master), 0.0, 0.0, k, c);
+                // the slave node on its own elements, and the free master nodes on theirs under the same
+                // spring; both sides free, on the reduced mass (at least half the lighter: fe_fe_forces)
+                const double m_b = std::isfinite(dt_master) ? 0.5 * m : m;
+                bound = std::min(bound, node_step(m_b, dt_own, k, c));
+                if (std::isfinite(dt_master)) bound = std::min(bound, node_step(m_b, dt_master, k, c));
             }
     }
 }

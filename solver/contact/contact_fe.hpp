@@ -50,9 +50,8 @@ void init_fe_contacts(const Model& model, ContactState& cs);
 //
 // The penalty without a characteristic is k = kPenaltyScale m / dt^2, m the node's mass and dt
 // the FE cycle's own step: a soft constraint (LS-DYNA's SOFT=1 form) as stiff as the explicit
-// step allows, whatever the node's elements do. It is stable where 4 dt^2 / dt_e^2 +
-// kPenaltyScale <= 4: the node's step falls to dt_e sqrt(1 - kPenaltyScale / 4) (3.2 % at 0.25;
-// a node in two penalty contacts, a foam between a plate and a rib, 6.5 %).
+// step allows, whatever the node's elements do. Its step bound is that of the spring and damper
+// applied (node_spring; 17 % of a node's step with the damping, before the cycles are chosen).
 // It was the element's own stiffness, m / dt_e^2 with dt_e its elements' current step, so that
 // a node penetrated about as far as its element compressed. That k moved under a node in
 // contact, x 100 as the DoTSID LGI's arm foam densified under the plate and from cycle to cycle
