@@ -94,10 +94,13 @@ void fe_cycle(const Model& model, fe::FeState& fe, Coupling& c, double dt, std::
     if (contacts.state) contact::fe_contact_work(fe, *contacts.state, dt);
 }
 
-// Cycles per multibody step of length h for a stable step dt_stable (x REDUCTION_FACTOR).
-int cycles_for(double h, double rf, double dt_stable) {
-    if (!(dt_stable > 0) || !std::isfinite(dt_stable)) return 1;   // nothing deformable: one cycle
-    return std::max(1, static_cast<int>(std::ceil(h / (rf * dt_stable) * (1 - 1e-12))));
+// An FE model's own step (FeModelInfo::own_step; infinite: nothing deformable).
+double own_step(const fe::FeModelInfo* info, double dt_stable) { return info ? info->own_step(dt_stable) : dt_stable; }
+
+// Cycles per multibody step of length h for an own step `step`.
+int cycles_for(double h, double step) {
+    if (!(step > 0) || !std::isfinite(step)) return 1;   // nothing deformable: one cycle
+    return std::max(1, static_cast<int>(std::ceil(h / step * (1 - 1e-12))));
 }
 
 // FE model m's stable step: its elements' and its contacts' (contact_fe.hpp).
@@ -107,28 +110,34 @@ double stable_step(const fe::FeState& fe, const contact::ContactState* contacts,
 }
 
 // Each FE contact's penalty is made for a step that does not change through the run
-// (contact_fe.hpp kPenaltyScale): the shorter of the multibody step and the stable step (x
-// REDUCTION_FACTOR) its slave's group of FE models starts with (a CONSTANT step never runs
-// longer cycles), or for a VARIABLE step the longest it can take (NR_OF_CYCLES per multibody
-// step). The pre-stressed start runs at most that step (settle). With one cycle per multibody
-// step the penalty therefore stiffens as the step shrinks (docs/dotsid.md 10.3).
+// (contact_fe.hpp kPenaltyScale), the one its slave's group of FE models (one step: FE_FE joins
+// them) is made for: a model with MAX_STEP contributes its own step at t = 0 (REDUCTION_FACTOR x
+// Courant, at most MAX_STEP), which the multibody step does not change; one without, the cycle
+// the group starts with, h / cycles (with one cycle per multibody step the penalty then stiffens
+// as h shrinks: docs/dotsid.md 10.3); a model with nothing deformable and no MAX_STEP (a NULL
+// plate's face) none. Every cycle the group runs is at most that step, so the penalty is never
+// stiffer than the cycle allows (a CONSTANT step's cycles only grow; a VARIABLE one's follow the
+// stable step, which counts the contact springs). The pre-stressed start runs at most that
+// step (settle).
 void set_penalty_steps(const Model& model, const Coupling& c, double h, contact::ContactState& cs) {
     cs.fe_penalty_dt.assign(model.contacts.size(), 0.0);
     for (std::size_t ci = 0; ci < model.contacts.size(); ++ci) {
         const Contact& C = model.contacts[ci];
         if (C.fe_slave < 0) continue;
         const int slave = model.fe_surfaces[static_cast<std::size_t>(C.fe_slave)].fe_model;
-        double dt = h;
+        double dt = std::numeric_limits<double>::infinity();
         for (const std::vector<int>& group : c.groups) {
             if (std::find(group.begin(), group.end(), slave) == group.end()) continue;
+            int cycles = 1;
+            for (const int gm : group) cycles = std::max(cycles, c.model_cycles[static_cast<std::size_t>(gm)]);
             for (const int gm : group) {
                 const auto m = static_cast<std::size_t>(gm);
-                const bool variable = !model.fe.models.empty() && model.fe.models[m].variable_step;
-                const double longest = variable ? h / c.model_cycles_given[m] : c.model_fe_step[m];
-                if (longest > 0) dt = std::min(dt, longest);
+                const bool capped = !model.fe.models.empty() && model.fe.models[m].max_step > 0;
+                if (capped) dt = std::min(dt, c.model_fe_step[m]);
+                else if (std::isfinite(c.model_fe_step[m])) dt = std::min(dt, h / cycles);
             }
         }
-        cs.fe_penalty_dt[ci] = dt;
+        cs.fe_penalty_dt[ci] = std::isfinite(dt) ? dt : h;
     }
 }
 
@@ -162,8 +171,16 @@ std::string coupling_summary(const Model& model) {
             const double contact = contact::fe_contact_step(cs, m);
             o << " " << model.fe.models[i].name << " elements " << fe.ranges[i].dt_stable << " s";
             if (std::isfinite(contact)) o << ", contacts " << contact << " s";
+            if (model.fe.models[i].max_step > 0) o << ", MAX_STEP " << model.fe.models[i].max_step << " s";
         }
         o << "\n";
+    }
+    bool any = false;
+    for (std::size_t ci = 0; ci < model.contacts.size(); ++ci) {
+        if (model.contacts[ci].fe_slave < 0) continue;
+        if (!any) o << "FE contacts: the penalty where no characteristic applies is made for a step of (MAX_STEP makes it independent of the multibody step):\n";
+        any = true;
+        o << "  " << model.contacts[ci].name << ": " << cs.fe_penalty_dt[ci] << " s\n";
     }
     return o.str();
 }
@@ -199,14 +216,16 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
     if (contacts) contact::init_fe_contact_steps(model, fe, *contacts);
     c.groups = fe_step_groups(model);
     for (std::size_t m = 0; m < models; ++m) {
-        const double rf = F.models.empty() ? 1.0 : F.models[m].reduction_factor;
-        const int given = F.models.empty() ? 0 : F.models[m].cycles;
+        const fe::FeModelInfo* info = F.models.empty() ? nullptr : &F.models[m];
+        const int given = info ? info->cycles : 0;
         const double dt_stable = stable_step(fe, contacts, m);
+        c.model_fe_step[m] = own_step(info, dt_stable);
         c.model_cycles_given[m] = std::max(1, given);
-        c.model_cycles[m] = std::max(cycles_for(h, rf, dt_stable), c.model_cycles_given[m]);
-        c.model_fe_step[m] = rf * dt_stable;
+        c.model_cycles[m] = std::max(cycles_for(h, c.model_fe_step[m]), c.model_cycles_given[m]);
         c.cycles = std::max(c.cycles, c.model_cycles[m]);
-        if (c.model_fe_step[m] > 0) c.fe_step = std::min(c.fe_step, c.model_fe_step[m]);
+        // the pre-stressed start is quasi-static: it takes the stable step, not MAX_STEP
+        const double settle_step = (info ? info->reduction_factor : 1.0) * dt_stable;
+        if (settle_step > 0) c.fe_step = std::min(c.fe_step, settle_step);
     }
     if (!std::isfinite(c.fe_step)) c.fe_step = 0;   // nothing deformable (only rigid / NULL parts)
     if (contacts) set_penalty_steps(model, c, h, *contacts);
@@ -354,7 +373,7 @@ FeAdvance advance_fe(const Model& model, const mb::MbState& mb, fe::FeState& fe,
         for (const int gm : group) {
             const auto m = static_cast<std::size_t>(gm);
             const fe::FeModelInfo* info = model.fe.models.empty() ? nullptr : &model.fe.models[m];
-            const int now = cycles_for(h, info ? info->reduction_factor : 1.0, stable_step(fe, contacts, m));
+            const int now = cycles_for(h, own_step(info, stable_step(fe, contacts, m)));
             // VARIABLE follows the current stable step both ways (never below the deck's NR_OF_CYCLES);
             // CONSTANT keeps the initial step while it is stable and shortens it only when deformation
             // (a densifying foam, a crushed element) makes the stable step shorter: never unstable.

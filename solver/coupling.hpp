@@ -36,12 +36,12 @@ struct Coupling {
     std::vector<int> cycles_summed;     // per FE model: its cycles summed since the last apply
     std::vector<Vec3> system_gravity;   // per FE model: its system's acceleration at the cycle's time
     // Per FE model: cycles per multibody step chosen at t = 0 (constant step), its NR_OF_CYCLES
-    // (1 without), REDUCTION_FACTOR x its smallest stable step at t = 0, and the cycles of the
-    // current step (advance_fe).
+    // (1 without), its own step at t = 0 (REDUCTION_FACTOR x its smallest stable step, at most
+    // MAX_STEP), and the cycles of the current step (advance_fe).
     std::vector<int> model_cycles, model_cycles_given, model_cycles_now;
     std::vector<double> model_fe_step;
     int cycles = 1;                     // the most cycles any FE model runs per multibody step (t = 0)
-    double fe_step = 0;                 // the smallest model_fe_step (the pre-stressed start's step)
+    double fe_step = 0;                 // the pre-stressed start's step: the smallest REDUCTION_FACTOR x stable step
     std::vector<Vec3> secant;           // per body: its secant angular velocity over the step (advance_fe)
     // Per body: its rotation at the start of the coming multibody step (R(t)); the supported
     // shell nodes turn at the secant rate log(R(t+h) R(t)^T) / h, as their positions move on

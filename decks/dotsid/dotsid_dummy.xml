@@ -27,6 +27,7 @@
     <!-- ========================= lower torso: pelvis flesh and skin ========================= -->
     <FE_MODEL ID="1" NAME="Pelvis_fem">
       <CRDSYS_OBJECT_1.MB BODY="Pelvis_bod"/>
+      <CONTROL_FE_TIME_STEP MAX_STEP="#FE_MAX_STEP"/>
       <INCLUDE FILE="mesh/pelvis.xml"/>
       <!-- PelvisFlesh: FOAM, Cowper-Symonds D = 0.1, p = 2.3 (table F1) -->
       <MATERIAL.FOAM ID="1" NAME="PelvisFlesh_mat" DENSITY="360" LOAD_FUNC="PelvisFlesh_fun" HYS_MODEL="2"
@@ -48,6 +49,7 @@
     <!-- ============================ upper torso: left arm foam ============================ -->
     <FE_MODEL ID="3" NAME="ArmFoam_L_fem">
       <CRDSYS_OBJECT_1.MB BODY="Thorax_bod"/>
+      <CONTROL_FE_TIME_STEP MAX_STEP="#FE_MAX_STEP"/>
       <INCLUDE FILE="mesh/arm_foam_l.xml"/>
       <!-- ArmFoam: FOAM, Johnson-Cook D = 0.1, p = 0.1 (table F1) -->
       <MATERIAL.FOAM ID="1" NAME="ArmFoam_mat" DENSITY="40" LOAD_FUNC="ArmFoam_fun" HYS_MODEL="2"

@@ -9,6 +9,7 @@
 <MADYMO_INCLUDE RELEASE="R2021">
   <FE_MODEL ID="2" NAME="RibPads_fem">
     <CRDSYS_OBJECT_1.MB BODY="Ribs_L_bod"/>
+    <CONTROL_FE_TIME_STEP MAX_STEP="#FE_MAX_STEP"/>
     <INCLUDE FILE="mesh/rib_pads.xml"/>
     <!-- RibPads: FOAM, Johnson-Cook D = 15, p = 2 (table F1) -->
     <MATERIAL.FOAM ID="1" NAME="RibPads_mat" DENSITY="123" LOAD_FUNC="RibPad_fun" HYS_MODEL="2"

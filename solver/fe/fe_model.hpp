@@ -4,6 +4,7 @@
 // supports. Immutable after compilation; indices everywhere, ids only for messages and
 // output. Elements of one formulation and one part form a block processed in fixed-size
 // batches (design.md "Element groups in batches").
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -101,12 +102,19 @@ struct FeModelInfo {                   // one FE_MODEL of the deck
     int system = 0;
     double reduction_factor = 0.9;     // CONTROL_FE_TIME_STEP
     double min_step = 0;               // mass scaling below it (0: none)
+    double max_step = 0;               // MAX_STEP: the longest cycle, the penalty's step (0: none)
     int cycles = 0;                    // NR_OF_CYCLES (0: chosen from the Courant step)
     bool variable_step = false;        // TIME_STEP_MTH=VARIABLE
     bool hourglass = true;             // CONTROL_FE_MODEL HOURGLASS
     double settle_time = 0;            // INITIAL.FE_MODEL: pre-stressed start (0: none)
     double settle_damping = 0;         // its mass-proportional damping alpha (1/s)
     parser::SourceLoc loc;
+
+    // The model's own step for a stable step dt_stable: x REDUCTION_FACTOR, at most MAX_STEP.
+    double own_step(double dt_stable) const {
+        const double dt = reduction_factor * dt_stable;
+        return max_step > 0 && dt > 0 ? std::min(dt, max_step) : dt;
+    }
 };
 
 struct FeModel {

@@ -370,6 +370,7 @@ private:
                 jt.locked = ix_.str(*r, "STATUS") == "LOCK";
                 lock_record_[ji] = jt.locked ? r : nullptr;
                 lock_by_load_case_[ji] = jt.locked && &s == &ix_.deck().root;
+                if (jt.locked && &s != &ix_.deck().root) locked_in_system_[ji] = true;
             } else {
                 Motion mo;
                 mo.joint = ji;
@@ -1001,9 +1002,11 @@ private:
 
     void check_not_locked(const Record& r, int ji) {
         if (!m_.joints[static_cast<size_t>(ji)].locked) return;
-        if (lock_by_load_case_[ji]) {
+        if (lock_by_load_case_[ji] && !locked_in_system_[ji]) {
             // A load case holds an included system's joint from the root (a component test's
             // fixture): the system's own restraint on it stays, inert while the joint is locked.
+            // A system that locks its own restrained joint is still the error below, whatever
+            // the root does.
             warn(r, "JOINT", "the joint is locked by the load case's INITIAL.JOINT_STATUS STATUS=\"LOCK\" (" +
                                  ix_.deck().where(*lock_record_.at(ji)) + "): this restraint does nothing while it is locked");
             return;
@@ -1296,6 +1299,7 @@ private:
     std::map<std::pair<int, int>, int> combined_index_;   // (master, slave characteristic) -> COMBINED
     std::unordered_map<int, const Record*> lock_record_;   // joint -> its INITIAL.JOINT_STATUS LOCK
     std::unordered_map<int, bool> lock_by_load_case_;      // joint -> locked from the root (a load case's fixture)
+    std::unordered_map<int, bool> locked_in_system_;       // joint -> locked by an INITIAL.JOINT_STATUS inside a system
 };
 
 }  // namespace

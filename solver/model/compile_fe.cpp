@@ -161,6 +161,10 @@ private:
             if (info.reduction_factor > 1)
                 ix_.fail(*c, "REDUCTION_FACTOR", "must not exceed 1: the step would be longer than the stable (Courant) step");
             info.min_step = ix_.real(*c, "MIN_STEP");
+            info.max_step = c->find("MAX_STEP") ? ix_.real(*c, "MAX_STEP") : 0.0;
+            if (info.max_step > 0 && info.max_step < info.min_step)
+                ix_.fail(*c, "MAX_STEP", "must not be below MIN_STEP (" + fmt(info.min_step) +
+                                            " s): the mass scaling would add mass for a step the model never takes");
             info.cycles = c->find("NR_OF_CYCLES") ? static_cast<int>(ix_.integer(*c, "NR_OF_CYCLES")) : 0;
             info.variable_step = ix_.str(*c, "TIME_STEP_MTH") == "VARIABLE";
         }

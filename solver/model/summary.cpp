@@ -116,11 +116,13 @@ void fe_summary(const Model& m, std::ostringstream& o) {
             o << "nothing deformable, 1 cycle per step\n";
             continue;
         }
-        const long cycles = std::max({1L, static_cast<long>(std::ceil(m.control.time_step / (info.reduction_factor * model_dt[mi]) * (1 - 1e-12))),
+        const double own = info.own_step(model_dt[mi]);
+        const long cycles = std::max({1L, static_cast<long>(std::ceil(m.control.time_step / own * (1 - 1e-12))),
                                       static_cast<long>(info.cycles)});
         o << "stable step " << f("%.4g", model_dt[mi]) << " s x REDUCTION_FACTOR " << f("%g", info.reduction_factor) << " = "
-          << f("%.4g", info.reduction_factor * model_dt[mi]) << " s; multibody step " << f("%g", m.control.time_step) << " s -> "
-          << cycles << " FE cycles per step"
+          << f("%.4g", info.reduction_factor * model_dt[mi]) << " s"
+          << (own < info.reduction_factor * model_dt[mi] ? ", MAX_STEP " + f("%g", info.max_step) + " s" : std::string())
+          << "; multibody step " << f("%g", m.control.time_step) << " s -> " << cycles << " FE cycles per step"
           << (info.cycles > 0 ? " (NR_OF_CYCLES " + std::to_string(info.cycles) + ")" : std::string()) << "\n";
     }
 

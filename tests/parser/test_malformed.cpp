@@ -130,6 +130,7 @@ const std::vector<Case> kCases = {
     {"fe_rigid_part_unsupported.xml", nullptr, 27, {"PART \"Pad_prt\": node 5 of element 1 is not supported", "add it to a SUPPORT"}},
     {"fe_isolin_nu_half.xml", nullptr, 25, {"MATERIAL.ISOLIN", "NU = 0.5 must lie in (-1, 0.5)"}},
     {"fe_mooney_rivlin_nu_outside_b30.xml", nullptr, 25, {"MATERIAL.MOONEY_RIVLIN", "NU = 0.3 must lie in (0.460, 0.499)", "B.30"}},
+    {"fe_max_step_below_min_step.xml", nullptr, 10, {"CONTROL_FE_TIME_STEP", "MAX_STEP", "must not be below MIN_STEP (1e-05 s)"}},
     {"fe_foam_curve_not_monotone.xml", nullptr, 35, {"MATERIAL.FOAM", "LOAD_FUNC", "must not decrease", "(-0.5, -100000) to (-0.2, -150000)"}},
     // Contact
     {"contact_unknown_surface.xml", nullptr, 28, {"CONTACT.MB_MB \"Drop\"", "SLAVE_SURFACE", "Shell"}},

@@ -45,6 +45,7 @@ struct Crush {
     std::string chr = "Plate_chr";  // CONTACT_FORCE.CHAR CHAR ("" none: the material's penalty)
     bool cylinder_face = false;     // the plate's surface: the end face of a SURFACE.CYLINDER (radius 0.1 m)
     std::string foam_attrs;         // extra MATERIAL.FOAM attributes (hysteresis)
+    std::string fe_control;         // CONTROL_FE_TIME_STEP attributes ("" none)
 };
 
 // The figure B.3 foam (nominal stress against log strain), as in the FE tests.
@@ -72,6 +73,7 @@ std::string crush_deck(const Crush& c) {
               ? "    <SURFACE.CYLINDER NAME=\"Plate_srf\" RADIUS=\"0.1\" LENGTH=\"0.04\"><CRDSYS_OBJECT_1.MB BODY=\"Plate\" POS=\"0 0 0.02\" ORIENT=\"Down\"/></SURFACE.CYLINDER>\n"
               : "    <SURFACE.PLANE NAME=\"Plate_srf\" BODY=\"Plate\" POINT_1=\"-0.1 -0.1 0\" POINT_2=\"-0.1 0.1 0\" POINT_3=\"0.1 -0.1 0\"/>\n")
       << "    <FE_MODEL NAME=\"Foam_fem\">\n"
+      << (c.fe_control.empty() ? "" : "      <CONTROL_FE_TIME_STEP " + c.fe_control + "/>\n")
       << occ_test::box_tables(mesh)
       << "      <MATERIAL.FOAM NAME=\"Foam_mat\" DENSITY=\"" << c.density << "\" LOAD_FUNC=\"foam_curve\" " << c.foam_attrs << "/>\n"
       // no bulk viscosity: the reference is elastic (its heat would be 0.2 % of the work at 2 m/s)
@@ -448,6 +450,39 @@ TEST(ContactMbFe, PenaltyHoldsARateStiffenedFoam) {
     EXPECT_LT(m.penetration_max, 1.5 * uniform);
     occ_test::record(occ_test::current_test(), "deepest node / the springs' uniform compression at the peak force",
                      m.penetration_max / uniform, 1.5, "-");
+}
+
+// MAX_STEP (CONTROL_FE_TIME_STEP) makes the penalty a property of the FE model: made for its own
+// step, not for the cycle the multibody step leaves it (docs/dotsid.md 10.3: the DoTSID LGI's
+// TIME_STEP moved TTI(d) 20 / 29 / 41 g at 20 / 10 / 5 us through that). The block's elements
+// allow about 40 us, so without MAX_STEP it runs one cycle per multibody step and its springs
+// stiffen 4 x from h = 20 to 10 us: the deepest node, the springs' compression under the plate's
+// peak force, goes 4 x less deep. With MAX_STEP 5 us both steps run 5 us cycles and the same
+// springs; what remains of h is the coupling's one-step reaction lag, first order in h (0.46 %
+// of the energy at 20 us, ContactMbFe.PenaltyNeverGivesBackMoreThanItTook), so the peak force
+// and with it the deepest node agree within 2 %.
+TEST(ContactMbFe, PenaltyWithMaxStepDoesNotChangeWithTheMultibodyStep) {
+    auto run = [](double h, const std::string& control) {
+        Crush c;
+        c.chr = "";
+        c.h = h;
+        c.fe_control = control;
+        const Measured m = run_crush(c);
+        EXPECT_TRUE(m.left) << "h " << h << ": the plate did not leave the block";
+        return m;
+    };
+    const Measured free20 = run(2e-5, ""), free10 = run(1e-5, "");
+    const Measured max20 = run(2e-5, "MAX_STEP=\"5e-6\""), max10 = run(1e-5, "MAX_STEP=\"5e-6\"");
+    const double free_ratio = free20.penetration_max / free10.penetration_max;
+    const double max_ratio = max20.penetration_max / max10.penetration_max;
+    std::printf("deepest node: without MAX_STEP %.4g / %.4g m (k %.4g / %.4g N/m), with %.4g / %.4g m (k %.4g / %.4g N/m)\n",
+                free20.penetration_max, free10.penetration_max, free20.penalty_k, free10.penalty_k,
+                max20.penetration_max, max10.penetration_max, max20.penalty_k, max10.penalty_k);
+    EXPECT_GT(free_ratio, 3) << "without MAX_STEP the springs should stiffen 4 x with the step halved: the test shows nothing";
+    EXPECT_DOUBLE_EQ(max20.penalty_k, max10.penalty_k);
+    EXPECT_NEAR(max_ratio, 1, 0.02);
+    EXPECT_NEAR(max20.F_max / max10.F_max, 1, 0.02);
+    occ_test::record(occ_test::current_test(), "deepest node at h = 20 us / at 10 us, MAX_STEP 5 us", std::abs(max_ratio - 1), 0.02, "relative");
 }
 
 // The penalty's law by itself (penalty_force), on prescribed stiffness and penetration paths.

@@ -155,6 +155,17 @@ TEST(RestraintErrors, RestraintOnAJointTheLoadCaseLocks) {
     EXPECT_TRUE(m.joints[static_cast<size_t>(m.restraints[0].joint)].locked);
 }
 
+// The fixture's exception is only that: a system that locks its own restrained joint is still
+// wrong when the root locks it too (before, the root's lock turned the system's error into the
+// warning).
+TEST(RestraintErrors, ASystemLockingItsOwnRestrainedJointIsAnErrorWhateverTheRootDoes) {
+    const std::string twice = deck(R"(
+    <INITIAL.JOINT_STATUS JOINT="Hinge" STATUS="LOCK"/>
+    <RESTRAINT.JOINT NAME="r" JOINT="Hinge" Q1_CHAR="ok"/>)",
+                                   R"(  <INITIAL.JOINT_STATUS JOINT="/S/Hinge" STATUS="LOCK"/>)");
+    expect_error(twice, "NAME=\"r\"", "RESTRAINT.JOINT \"r\": JOINT=\"Hinge\": ", {"locked by INITIAL.JOINT_STATUS", "remove the restraint or the lock"});
+}
+
 TEST(RestraintErrors, CharacteristicForACoordinateTheJointDoesNotHave) {
     const std::string t = deck(R"(
     <RESTRAINT.JOINT NAME="r" JOINT="Hinge" Q1_CHAR="ok" Q2_CHAR="ok"/>)");
