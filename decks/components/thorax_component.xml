@@ -38,6 +38,7 @@
 -->
 <MADYMO_INCLUDE RELEASE="R2021">
   <INCLUDE FILE="../dotsid/dotsid_defines.xml"/>
+  <DEFINE VAR_NAME="FE_MAX_STEP" VALUE="1e-5" DESCRIPTION="the rib pads' longest FE step, s: their one contact has its own characteristic (Face_chr), so the penalty's 5 us of the dummy (docs/dotsid.md 10.3) would only halve the step for nothing"/>
   <INCLUDE FILE="../dotsid/dotsid_foams.xml"/>
 
   <GROUP_DEFINE NAME="Thorax test">

@@ -9,7 +9,7 @@
   <GROUP_DEFINE NAME="Hybrid parts">
     <DEFINE VAR_NAME="PELVIS_SETTLE_TIME" VALUE="0.05" REDEFINE="IGNORE" DESCRIPTION="pre-stressed start of the pelvis flesh, s: four periods of its sag on the bone and the bench (docs/dotsid.md 9)"/>
     <DEFINE VAR_NAME="FOAM_RATE_FILTER" VALUE="2.5e-4" REDEFINE="IGNORE" DESCRIPTION="time constant of the foams' strain-rate filter, s: a 640 Hz corner, above the criteria's FIR100 / CFC180 bands (docs/dotsid.md 9.2)"/>
-    <DEFINE VAR_NAME="FE_MAX_STEP" VALUE="1e-5" REDEFINE="IGNORE" DESCRIPTION="longest FE step of the dummy's FE parts, s: their contacts' penalty is made for it whatever the multibody step, so a load case converges in TIME_STEP (docs/dotsid.md 10.3)"/>
+    <DEFINE VAR_NAME="FE_MAX_STEP" VALUE="5e-6" REDEFINE="IGNORE" DESCRIPTION="longest FE step of the dummy's FE parts, s: their contacts' penalty is made for it whatever the multibody step, so a load case converges in TIME_STEP; 5 us: stiff enough that the bottomed-out arm foam's contact no longer matters (2.5 us changes TTI(d) by 1 %, docs/dotsid.md 10.3)"/>
     <DEFINE VAR_NAME="FOAM_FRIC" VALUE="0.3" REDEFINE="IGNORE" DESCRIPTION="friction between the arm foam and the rib pads (foam on foam through the jacket's fabric)"/>
   </GROUP_DEFINE>
 

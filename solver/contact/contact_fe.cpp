@@ -202,12 +202,15 @@ double node_step(double m, double dt_e, double k, double c) {
 // damped penalty made for that very step allows: 4 x^2 + s + 4 zeta sqrt(s) <= 4, x = dt / dt_e
 // (the central difference with a damper on the lagged velocity; review, session 8), that is
 // k / m = (4 / dt_e^2) (1 / x^2 - 1).
+// The penalty's spring on a node of mass m, made for the step dt_pen (contact_fe.hpp).
+double penalty_k(double m, double dt_pen) { return kPenaltyScale * m / (dt_pen * dt_pen); }
+
 void node_spring(const Model& model, const Contact& C, int ci, double A, double m, double dt_e, double d, double dt_pen,
                  double& k, double& c) {
     c = C.damp_coef;
     if (ci < 0) {
         if (dt_pen > 0) {
-            k = kPenaltyScale * m / (dt_pen * dt_pen);
+            k = penalty_k(m, dt_pen);
             c += 2 * kPenaltyDamping * std::sqrt(k * m);
         } else {
             const double x2 = 1 - kPenaltyScale / 4 - kPenaltyDamping * std::sqrt(kPenaltyScale);
@@ -238,6 +241,11 @@ void node_spring_add(ContactState& cs, std::int32_t node, double m, double dt_e,
     cs.fe_node_dt[n] = cs.fe_node_dt[n] == 0 ? dt_e : std::min(cs.fe_node_dt[n], dt_e);
 }
 
+// The mass a contact spring of lighter side m bounds the step with: between two free sides it acts
+// on their reduced mass, at least half the lighter one (review, session 8: two equal foam cubes
+// went unstable at the one-side bound).
+double bound_mass(double m, bool both_free) { return both_free ? 0.5 * m : m; }
+
 // The step the penalty of contact ci is made for (ContactState::fe_penalty_dt), the cycle's own
 // before init_coupling has set it.
 double penalty_step(const ContactState& cs, size_t ci, double dt) {
@@ -261,7 +269,7 @@ Vec3 node_force(const Model& model, const Contact& C, int ci, NodeSlot& slot, do
         Fn += scale * (mb::char_elastic(ch, slot.history, delta) + mb::char_damping(model, ch, rate));
     } else {
         // the model's longest cycle step (contact_fe.hpp); none where the node has no element
-        const double k = std::isfinite(dt_e) ? kPenaltyScale * m / (dt_penalty * dt_penalty) : 0.0;
+        const double k = std::isfinite(dt_e) ? penalty_k(m, dt_penalty) : 0.0;
         Fn += penalty_force(slot.penalty, k, delta) + 2 * kPenaltyDamping * std::sqrt(k * m) * rate;
     }
     spring = Spring{};
@@ -459,9 +467,7 @@ void fe_fe_forces(const Model& model, size_t ci, double dt, bool start, fe::FeSt
                                   std::abs(best_normal.dot(cs.fe_node_normal[j])),
                                   m_eff, dt_e, dt, penalty_step(cs, ci, dt), any_free, spring);
         if (spring.k + spring.c > 0) {
-            // both sides free: the spring between them acts on the reduced mass, at least half the
-            // lighter one (review, session 8: two equal cubes went unstable at the one-side bound)
-            const double m_b = master_free && !fe.prescribed[static_cast<size_t>(node)] ? 0.5 * m_eff : m_eff;
+            const double m_b = bound_mass(m_eff, master_free && !fe.prescribed[static_cast<size_t>(node)]);
             if (!fe.prescribed[static_cast<size_t>(node)]) node_spring_add(cs, node, m_b, dt_slave, spring.k, spring.c);
             for (int i = 0; i < 4; ++i) {
                 const std::int32_t mn = seg[static_cast<size_t>(i)];
@@ -633,7 +639,7 @@ void fe_fe_edge_forces(const Model& model, size_t ci, double dt, bool start, fe:
         const Vec3 F = node_force(model, C, C.characteristic, slot, delta, best_m, v_rel, area, m_eff, dt_e, dt,
                                   penalty_step(cs, ci, dt), any_free, spring);
         if (spring.k + spring.c > 0) {
-            const double m_b = free_side[0] && free_side[1] ? 0.5 * m_eff : m_eff;   // the reduced mass (as fe_fe_forces)
+            const double m_b = bound_mass(m_eff, free_side[0] && free_side[1]);
             for (int i = 0; i < 4; ++i)
                 if (!fe.prescribed[static_cast<size_t>(nodes[i])])
                     node_spring_add(cs, nodes[i], m_b, dt_side[i / 2], std::abs(w[i]) * spring.k, std::abs(w[i]) * spring.c);
@@ -736,9 +742,8 @@ void init_fe_contact_steps(const Model& model, const fe::FeState& fe, ContactSta
                 if (pair.characteristic < 0 && !std::isfinite(std::min(dt_own, dt_master))) continue;   // no penalty
                 double k, c;
                 node_spring(model, C, pair.characteristic, S.area[j], m, std::min(dt_own, dt_master), 0.0, 0.0, k, c);
-                // the slave node on its own elements, and the free master nodes on theirs under the same
-                // spring; both sides free, on the reduced mass (at least half the lighter: fe_fe_forces)
-                const double m_b = std::isfinite(dt_master) ? 0.5 * m : m;
+                // the slave node on its own elements, and the free master nodes on theirs under the same spring
+                const double m_b = bound_mass(m, std::isfinite(dt_master));
                 bound = std::min(bound, node_step(m_b, dt_own, k, c));
                 if (std::isfinite(dt_master)) bound = std::min(bound, node_step(m_b, dt_master, k, c));
             }
