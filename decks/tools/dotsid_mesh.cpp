@@ -5,7 +5,7 @@
 // geometry. Every dimension is documented in docs/dotsid.md section 9; each mesh is written in
 // the frame of the body it belongs to (the FE_MODEL's CRDSYS_OBJECT_1.MB places it there).
 //
-//   dotsid_mesh OUTDIR        writes OUTDIR/dotsid/mesh/*.xml and OUTDIR/lgi/mesh/*.xml
+//   dotsid_mesh OUTDIR        writes OUTDIR/dotsid/mesh/*.xml, OUTDIR/lgi/mesh/*.xml and OUTDIR/vehicle/mesh/*.xml
 //
 // The committed meshes are its output for OUTDIR = decks/; a test (tests/decks) regenerates them
 // and checks they are identical, byte for byte.
@@ -307,6 +307,42 @@ Mesh lgi_plate(double width, double height, int nx, int nz) {
     return m;
 }
 
+
+// ---------------------------------------------------------------------------------------
+// Vehicle door interior (decks/vehicle/, docs/dotsid.md section 14.1), in the door's frame,
+// which starts as the vehicle's seat frame (origin on the seat surface under the H-point, x
+// forward, y to the struck side, z up).
+// The trim: a 30 mm foam layer (3 cells of 10 mm) from its inner face y = 0.386 (120 mm outboard
+// of the arm foam's outer face, 0.266) to the door's inner panel at y = 0.416, 600 mm front to
+// back (x -0.30 .. 0.30) and from 50 mm under the seat to the beltline at 0.600 (cells of
+// 25 mm). Part 1 DoorTrim. Node set DoorPanel_nod: its back face (supported on the door).
+// ---------------------------------------------------------------------------------------
+Mesh door_trim() {
+    const double y_trim = 0.386, y_panel = 0.416;
+    std::vector<double> xs, ys, zs;
+    lines(xs, -0.300, 0.300, 24), lines(ys, y_trim, y_panel, 3), lines(zs, -0.050, 0.600, 26);
+    Mesh m;
+    const Block blk = hex_block(m, xs, ys, zs, 1, [](double, double, double) { return true; },
+                                [](double x, double y, double z) { return P3{x, y, z}; });
+    m.node_sets.push_back({"DoorPanel_nod", block_nodes(blk, [=](double, double y, double) { return near(y, y_panel); })});
+    return m;
+}
+
+// The armrest's face (its pelvis pad under it), a rigid face on the armrest body (NULL geometry,
+// as the LGI plates), normal -y, at y = 0.261 (80 mm from the pelvis skin's outer face, 0.181),
+// x -0.100 .. 0.050 (the LGI and EBS pelvis plate's span) and z -0.050 .. 0.175 (from the trim's
+// bottom to 11 mm under the pelvis flesh's top rim), cells of 25 mm. Its crush is the armrest
+// body's joint characteristic (decks/vehicle/vehicle_env.xml). Part 1. Node set Armrest_nod: all.
+Mesh armrest_face() {
+    Mesh m;
+    plate(m, 0.150, 0.225, 6, 9, 1);
+    for (P3& p : m.nodes) p.x += -0.025, p.y += 0.261, p.z += 0.0625;
+    std::vector<int> all(m.nodes.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    m.node_sets.push_back({"Armrest_nod", all});
+    return m;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -323,6 +359,10 @@ int main(int argc, char** argv) {
               lgi_plate(0.150, 0.150, 6, 6));
         write(out / "lgi/mesh/plate_150x80.xml", "LGI impactor plate face, 150 x 80 mm (part 1, QUAD4), plate body frame, normal -y.",
               lgi_plate(0.150, 0.080, 6, 4));
+        write(out / "vehicle/mesh/door_trim.xml", "Vehicle door trim (part 1, HEXA8), door body frame (the seat frame at the start).",
+              door_trim());
+        write(out / "vehicle/mesh/armrest_face.xml",
+              "Vehicle armrest face (part 1, QUAD4), armrest body frame (the seat frame at the start), normal -y.", armrest_face());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "dotsid_mesh: %s\n", e.what());
         return 1;
