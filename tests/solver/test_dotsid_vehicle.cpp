@@ -261,6 +261,17 @@ void dummy_no_faster_than_the_door(const VehicleRun& r, const std::string& test)
     EXPECT_LT(v_mean, door_max) << r.label;
 }
 
+// What the door does to the dummy, in either case: the armrest on the pelvis and the trim on the
+// arm foam when the gaps close, the events in the geometry's order, the dummy no faster than the door.
+void the_door_strikes_the_dummy(const VehicleRun& r, const std::string& test) {
+    const std::vector<double> times = door_strikes(r, test,
+                                                   {{"DoorPelvis_load", "Armrest_vel", kArmrest, kPelvisSkin, "PelvisSide_pos"},
+                                                    {"DoorArm_load", "Door_vel", kTrim, kArmFoam, "ArmFoamFace_pos"}});
+    ASSERT_EQ(times.size(), 2u);
+    events_in_order(r, test, times[0], times[1]);
+    dummy_no_faster_than_the_door(r, test);
+}
+
 }  // namespace
 
 // FMVSS 201 to kEnd201: the vehicle at 29 km/h into the pole, in the frame of its initial
@@ -272,7 +283,7 @@ void dummy_no_faster_than_the_door(const VehicleRun& r, const std::string& test)
 // under it; the dummy's share is about 15 %, the door's and armrest's about 10 %). Energy
 // against the pole's work.
 TEST(DotsidVehicle, Fmvss201PoleMomentumEnergyOnsetsAndOrder) {
-    constexpr double kEnd201 = 0.035;   // s: the armrest at 13 ms, the trim at 20 ms, the pelvis' and ribs' peaks by 30 ms
+    constexpr double kEnd201 = 0.025;   // s: the armrest at 14.7 ms, the trim at 19.2 ms, the pelvis peak at 20 ms
     const std::string test = occ_test::current_test();
     const VehicleRun r = run("fmvss201.xml", "FMVSS 201", kEnd201, "/Pole/Pole_bod");
     ASSERT_TRUE(r.result.completed) << r.result.message;
@@ -299,12 +310,7 @@ TEST(DotsidVehicle, Fmvss201PoleMomentumEnergyOnsetsAndOrder) {
     const double work = integral(t, power);
     ASSERT_GT(work, 1000.0);
     balances_its_energy(r, test, work);
-    const std::vector<double> times = door_strikes(r, test,
-                                                   {{"DoorPelvis_load", "Armrest_vel", kArmrest, kPelvisSkin, "PelvisSide_pos"},
-                                                    {"DoorArm_load", "Door_vel", kTrim, kArmFoam, "ArmFoamFace_pos"}});
-    ASSERT_EQ(times.size(), 2u);
-    events_in_order(r, test, times[0], times[1]);
-    dummy_no_faster_than_the_door(r, test);
+    the_door_strikes_the_dummy(r, test);
 }
 
 // FMVSS 214 to kEnd214: the barrier into the stationary vehicle. Momentum: nothing outside acts
@@ -313,7 +319,7 @@ TEST(DotsidVehicle, Fmvss201PoleMomentumEnergyOnsetsAndOrder) {
 // The barrier ends no slower than the vehicle body (they are still closing, or crushed together)
 // and no slower than their common speed M v0 / (M + m) of a plastic impact with the whole vehicle.
 TEST(DotsidVehicle, Fmvss214BarrierMomentumEnergyOnsetsAndOrder) {
-    constexpr double kEnd214 = 0.035;
+    constexpr double kEnd214 = 0.025;   // s: the armrest at 16.1 ms, the trim at 19.3 ms
     const std::string test = occ_test::current_test();
     const VehicleRun r = run("fmvss214.xml", "FMVSS 214", kEnd214, "/MDB/MDB_bod");
     ASSERT_TRUE(r.result.completed) << r.result.message;
@@ -332,10 +338,5 @@ TEST(DotsidVehicle, Fmvss214BarrierMomentumEnergyOnsetsAndOrder) {
     std::printf("FMVSS 214: barrier %.3f m/s, vehicle %.3f m/s at the end; common speed %.3f m/s\n", -vm.back(), -vv.back(), common);
     EXPECT_GE(-vm.back(), -vv.back() - 1e-6);
     EXPECT_GE(-vm.back(), common - 1e-6);
-    const std::vector<double> times = door_strikes(r, test,
-                                                   {{"DoorPelvis_load", "Armrest_vel", kArmrest, kPelvisSkin, "PelvisSide_pos"},
-                                                    {"DoorArm_load", "Door_vel", kTrim, kArmFoam, "ArmFoamFace_pos"}});
-    ASSERT_EQ(times.size(), 2u);
-    events_in_order(r, test, times[0], times[1]);
-    dummy_no_faster_than_the_door(r, test);
+    the_door_strikes_the_dummy(r, test);
 }
