@@ -244,8 +244,8 @@ void events_in_order(const VehicleRun& r, const std::string& test, double pelvis
     EXPECT_GT(pel.peak_time, pelvis_onset) << r.label;
     EXPECT_GT(std::max(up.peak_time, low.peak_time), arm_onset) << r.label;
     EXPECT_GT(pel.first_above, pelvis_onset - 0.0169) << r.label;
-    occ_test::record(test, r.label + ": pelvis peak after the armrest's onset, s", pel.peak_time - pelvis_onset, 0, "s (> 0)");
-    occ_test::record(test, r.label + ": rib peak after the trim's onset, s", std::max(up.peak_time, low.peak_time) - arm_onset, 0, "s (> 0)");
+    occ_test::record(test, r.label + ": the armrest's onset less the pelvis peak's time, s", pelvis_onset - pel.peak_time, 0, "s");
+    occ_test::record(test, r.label + ": the trim's onset less the rib peak's time, s", arm_onset - std::max(up.peak_time, low.peak_time), 0, "s");
 }
 
 // The dummy's speed at the end: its mean lateral speed (its impulse over its mass) lies between
