@@ -57,9 +57,53 @@
       <GROUP_FE NAME="ArmFoam_grp" PART_LIST="ArmFoam_prt"/>
       <SUPPORT NAME="ArmFoam_strap_sup" BODY="Thorax_bod" GROUP_LIST="ArmFoam_strap_nod"/>
     </FE_MODEL>
+
+    <!-- ====================== abdominal insert: free, retained by contacts ======================
+         A foam block in its PVC skin between the pelvis and the rib cage, round the lumbar column
+         (thesis 2.2.2, 3.3.2): supported on no body (no COMPENSATE takes it: its 1.455 kg is the
+         table's own row), placed with the pelvis. It is held by what surrounds it: the pelvis'
+         top, the lumbar column in its hole and the thorax's bottom, rigid (NULL) geometry in the
+         source, here surfaces on those bodies (MB_FE below). docs/dotsid.md 9.6. -->
+    <FE_MODEL ID="4" NAME="Abdomen_fem">
+      <CRDSYS_OBJECT_1.MB BODY="Pelvis_bod"/>
+      <INCLUDE FILE="mesh/abdomen.xml"/>
+      <!-- AbdomenFoam: FOAM, Johnson-Cook D = 0.1, p = 0.1, rho 205 (table F1) -->
+      <MATERIAL.FOAM ID="1" NAME="AbdomenFoam_mat" DENSITY="205" LOAD_FUNC="AbdomenFoam_fun" HYS_MODEL="2"
+                     RATE_MODEL="JOHNSON_COOK" RATE_D="0.1" RATE_P="0.1" RATE_FILTER="#FOAM_RATE_FILTER"/>
+      <!-- AbdomenSkin: ISOLIN membrane (MEM in the thesis' text), rho 1350, E 5.0e6, nu 0.35 (table F1) -->
+      <MATERIAL.ISOLIN ID="2" NAME="AbdomenSkin_mat" DENSITY="1350" E="5.0e6" NU="0.35"/>
+      <PROPERTY.SOLID8 ID="1" NAME="AbdomenFoam_prp"/>
+      <PROPERTY.MEM4 ID="2" NAME="AbdomenSkin_prp" THICK="#ABD_SKIN_T"/>
+      <PART ID="1" NAME="AbdomenFoam_prt" MATERIAL="AbdomenFoam_mat" PROPERTY="AbdomenFoam_prp"/>
+      <PART ID="2" NAME="AbdomenSkin_prt" MATERIAL="AbdomenSkin_mat" PROPERTY="AbdomenSkin_prp"/>
+      <GROUP_FE NAME="AbdomenSkin_grp" PART_LIST="AbdomenSkin_prt"/>
+    </FE_MODEL>
+    <INITIAL.FE_MODEL FE_MODEL="Abdomen_fem" SETTLE_TIME="#PELVIS_SETTLE_TIME"/>
+    <!-- What retains it: the pelvis casting's top (z = 0.100 above the H-point, over the bone and
+         flesh and beyond, normal up), the lumbar column (two cylinders of radius 38 mm, one on each lumbar
+         body, their axes the bodies' z), the thoracic spine's bottom (the thorax-lumbar adaptor's
+         plane, tilted with the thorax, normal down): the source's NULL geometry of those parts. -->
+    <!-- both planes wider than the pelvis and the insert: a plane has no depth, so a node that
+         bulged out over its edge and came back below it would be left behind it (the solver lets
+         a node that got behind a plane beyond its bounds go until it is in front again) -->
+    <SURFACE.PLANE NAME="PelvisTop_srf" BODY="Pelvis_bod" POINT_1="-0.200 -0.250 0.100" POINT_2="0.160 -0.250 0.100"
+                   POINT_3="-0.200 0.250 0.100"/>
+    <SURFACE.CYLINDER NAME="LumbarLow_srf" RADIUS="#ABD_LUMBAR_R" LENGTH="#LUMB_L/2">
+      <CRDSYS_OBJECT_1.MB BODY="Lumbar_low_bod" POS="#LUMB_CGX/2 0 #LUMB_L/4" ORIENT="Axis_z_ori"/>
+    </SURFACE.CYLINDER>
+    <SURFACE.CYLINDER NAME="LumbarUp_srf" RADIUS="#ABD_LUMBAR_R" LENGTH="#LUMB_L/2">
+      <CRDSYS_OBJECT_1.MB BODY="Lumbar_up_bod" POS="-#LUMB_CGX/2 0 #LUMB_L/4" ORIENT="Axis_z_ori"/>
+    </SURFACE.CYLINDER>
+    <SURFACE.PLANE NAME="ThoraxBottom_srf" BODY="Thorax_bod" POINT_1="-0.200 -0.250 0" POINT_2="-0.200 0.250 0"
+                   POINT_3="0.200 -0.250 0"/>
+    <GROUP_MB NAME="AbdomenCavity_grp" SURFACE_LIST="PelvisTop_srf LumbarLow_srf LumbarUp_srf ThoraxBottom_srf"/>
   </SYSTEM.MODEL>
 
   <!-- The arm foam pressed onto the rib pads (both soft: the element penalty, no characteristic) -->
   <CONTACT.FE_FE NAME="ArmFoam_RibPads_cnt" MASTER_SURFACE="/DoTSID/RibPads_fem/RibPads_grp"
                  SLAVE_SURFACE="/DoTSID/ArmFoam_L_fem/ArmFoam_grp" FRIC_COEF="#FOAM_FRIC"/>
+  <!-- The abdominal insert's skin in its cavity (the surfaces' penalty from the FE step, no
+       characteristic; friction: PVC on the painted castings and the rubber column) -->
+  <CONTACT.MB_FE NAME="Abdomen_cavity_cnt" MASTER_SURFACE="/DoTSID/AbdomenCavity_grp"
+                 SLAVE_SURFACE="/DoTSID/Abdomen_fem/AbdomenSkin_grp" FRIC_COEF="#FOAM_FRIC"/>
 </MADYMO_INCLUDE>

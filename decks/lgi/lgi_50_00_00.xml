@@ -33,7 +33,11 @@
                  SLAVE_SURFACE="/DoTSID/ArmFoam_L_fem/ArmFoam_grp" FRIC_COEF="0.2"/>
   <CONTACT.FE_FE NAME="PelvisPlate_cnt" MASTER_SURFACE="/LGI/PelvisPlate_fem/Face_grp"
                  SLAVE_SURFACE="/DoTSID/Pelvis_fem/PelvisSkin_grp" FRIC_COEF="0.2"/>
+  <!-- the abdomen plate on the abdominal insert's skin: 148 mm away, reached late if at all -->
+  <CONTACT.FE_FE NAME="AbdomenPlate_cnt" MASTER_SURFACE="/LGI/AbdomenPlate_fem/Face_grp"
+                 SLAVE_SURFACE="/DoTSID/Abdomen_fem/AbdomenSkin_grp" FRIC_COEF="0.2"/>
   <OUTPUT_CONTACT NAME="ThoraxPlate_contact" CONTACT="ThoraxPlate_cnt"/>
+  <OUTPUT_CONTACT NAME="AbdomenPlate_contact" CONTACT="AbdomenPlate_cnt"/>
   <OUTPUT_CONTACT NAME="PelvisPlate_contact" CONTACT="PelvisPlate_cnt"/>
   <OUTPUT_CONTACT NAME="Bench_contact" CONTACT="Bench_cnt"/>
   <OUTPUT_BODY NAME="Pelvis_pos" SIGNAL_TYPE="LIN_POS"><CRDSYS_OBJECT_1.MB BODY="/DoTSID/Pelvis_bod"/></OUTPUT_BODY>

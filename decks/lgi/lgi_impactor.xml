@@ -10,8 +10,9 @@
   A deck defines the stagger and speed first (REDEFINE="IGNORE" keeps the deck's values):
     LGI_OFFSET_T / _A / _P   thorax / abdomen / pelvis plate ahead of the face mount, m
     LGI_SPEED                initial speed, m/s
+    LGI_MASS                 effective mass, kg (35.95; 36.42 for 00/100/00)
     LGI_Y                    the face mount's y (lateral) position, m; LGI_GAP: the gap between
-                             the leading plate and the dummy (default 2 mm from the arm foam)
+                             the first plate to reach the dummy and what it strikes (2 mm)
   Masses: the thesis' 35.95 kg effective mass for 50/00/00 and 00/00/50 (36.42 with the
   longer rod of 00/100/00): each plate with half its load cell, the probe with the face mount,
   the other load cell halves and the rods. Numbers and reasons: docs/dotsid.md section 10.
@@ -25,8 +26,14 @@
     <DEFINE VAR_NAME="LGI_MASS" VALUE="35.95" REDEFINE="IGNORE" DESCRIPTION="effective mass, kg (thesis table 4.1)"/>
     <DEFINE VAR_NAME="LGI_GAP" VALUE="0.002" REDEFINE="IGNORE"/>
     <DEFINE VAR_NAME="LGI_ARM_Y" VALUE="0.266" DESCRIPTION="outer face of the arm foam in the seat frame, m (section 9)"/>
-    <DEFINE VAR_NAME="LGI_LEAD" VALUE="max(#LGI_OFFSET_T, max(#LGI_OFFSET_A, #LGI_OFFSET_P))"/>
-    <DEFINE VAR_NAME="LGI_Y" VALUE="#LGI_ARM_Y + #LGI_GAP + #LGI_LEAD" REDEFINE="IGNORE"/>
+    <DEFINE VAR_NAME="LGI_ABD_Y" VALUE="0.170" DESCRIPTION="outer face of the abdominal insert's skin, m (section 9.6)"/>
+    <DEFINE VAR_NAME="LGI_PELVIS_Y" VALUE="0.181" DESCRIPTION="outer face of the pelvis skin, m (section 9.1)"/>
+    <!-- the face mount so that the first plate to reach the dummy starts LGI_GAP from what it
+         strikes (each plate's face at LGI_Y less its offset): 50/00/00 the thorax plate, 00/100/00
+         the abdomen plate; in 00/00/50 still the thorax plate (the arm foam stands 85 mm outside
+         the pelvis skin, more than the pelvis plate's 50 mm lead) -->
+    <DEFINE VAR_NAME="LGI_Y" VALUE="#LGI_GAP + max(#LGI_ARM_Y + #LGI_OFFSET_T, max(#LGI_ABD_Y + #LGI_OFFSET_A, #LGI_PELVIS_Y + #LGI_OFFSET_P))"
+            REDEFINE="IGNORE"/>
     <DEFINE VAR_NAME="LGI_X" VALUE="-0.022" DESCRIPTION="plates' centre line, x in the seat frame, m: the arm foam's and the pelvis' middle"/>
     <DEFINE VAR_NAME="LGI_Z" VALUE="0.270" DESCRIPTION="face mount centre height above the seat, m"/>
     <DEFINE VAR_NAME="LGI_ZT" VALUE="0.440" DESCRIPTION="thorax plate centre height, m: between the rib accelerometers (0.374, 0.494)"/>

@@ -307,6 +307,35 @@ Mesh lgi_plate(double width, double height, int nx, int nz) {
     return m;
 }
 
+
+// ---------------------------------------------------------------------------------------
+// Abdominal insert (Pelvis_bod frame, as the pelvis; docs/dotsid.md section 9.6). A foam block
+// between the top of the pelvis (z = 0.100, the iliac crest) and the thorax-lumbar adaptor
+// (0.219 above the H-point at the back, tilted 5 deg with the thorax), with a vertical hole for
+// the lumbar column (radius 38 mm about x = -0.030): the insert wraps round the spine and is
+// retained by it, the pelvis below and the rib cage's bottom above (contacts in the dummy
+// deck; it is supported on nothing, thesis 2.2.2, 3.3.2). 182 mm front to back (x -0.111 ..
+// 0.071: the pelvis bone's depth), 339 mm wide (its skin's outer face 11 mm inside the pelvis
+// skin's sides), 103 mm high (z 0.1005 .. 0.2035: the skin's mid-surface 0.5 mm above the
+// pelvis' top, 6 mm under the thorax's bottom at the back). Hole 82 x 82 mm about the column.
+// Part 1 AbdomenFoam (HEXA8), part 2 AbdomenSkin (QUAD4, every outer face, the hole's too).
+// ---------------------------------------------------------------------------------------
+Mesh abdomen() {
+    const double x0 = -0.111, hx0 = -0.071, hx1 = 0.011, x1 = 0.071;   // back wall 40, hole 82, front 60 mm
+    const double y1 = 0.1695, hy = 0.041;
+    const double z0 = 0.1005, z1 = 0.2035;
+    std::vector<double> xs, ys, zs;
+    lines(xs, x0, hx0, 2), lines(xs, hx0, hx1, 4), lines(xs, hx1, x1, 3);
+    lines(ys, -y1, -hy, 6), lines(ys, -hy, hy, 4), lines(ys, hy, y1, 6);
+    lines(zs, z0, z1, 5);
+    auto in_hole = [=](double x, double y, double) { return within(x, hx0, hx1) && within(y, -hy, hy); };
+    Mesh m;
+    const Block blk = hex_block(m, xs, ys, zs, 1, [&](double x, double y, double z) { return !in_hole(x, y, z); },
+                                [](double x, double y, double z) { return P3{x, y, z}; });
+    skin(m, blk, 2, [](double, double, double) { return true; });
+    return m;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -323,6 +352,8 @@ int main(int argc, char** argv) {
               lgi_plate(0.150, 0.150, 6, 6));
         write(out / "lgi/mesh/plate_150x80.xml", "LGI impactor plate face, 150 x 80 mm (part 1, QUAD4), plate body frame, normal -y.",
               lgi_plate(0.150, 0.080, 6, 4));
+        write(out / "dotsid/mesh/abdomen.xml", "DoTSID abdominal insert: foam (part 1, HEXA8) and skin (part 2, QUAD4), Pelvis_bod frame.",
+              abdomen());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "dotsid_mesh: %s\n", e.what());
         return 1;

@@ -91,6 +91,11 @@ TEST(DotsidHybrid, NoElementStartsBadlyShaped) {
     const solver::Model m = compile_deck(kLgi);
     const std::vector<solver::fe::PartQuality> q = solver::fe::part_quality(m.fe);
     ASSERT_GE(q.size(), 5u);
+    // every part of the dummy is judged, the abdominal insert's foam and skin too
+    for (const char* part : {"/DoTSID/Abdomen_fem/AbdomenFoam_prt", "/DoTSID/Abdomen_fem/AbdomenSkin_prt"})
+        EXPECT_TRUE(std::any_of(q.begin(), q.end(), [&](const solver::fe::PartQuality& p) {
+            return m.fe.parts[static_cast<std::size_t>(p.part)].name == part;
+        })) << part << " is not judged";
     const std::string t = occ_test::current_test();
     for (const auto& p : q) {
         const std::string& name = m.fe.parts[static_cast<std::size_t>(p.part)].name;
@@ -133,16 +138,21 @@ TEST(DotsidHybrid, SegmentsReachTheTableToThreeDigits) {
         upper += segment(m.bodies[static_cast<std::size_t>(body(m, name))]).mass;
     EXPECT_NEAR(upper, 29.600, 0.05);
     EXPECT_NEAR(segment(m.bodies[static_cast<std::size_t>(body(m, "/DoTSID/Pelvis_bod"))]).mass, 13.845, 0.005);
-    // Whole dummy: the bodies the kernel moves plus every free FE node of the dummy's FE models.
-    double hybrid = 0, multibody = 0;
+    // Whole dummy: the bodies the kernel moves plus every free FE node of the dummy's FE models;
+    // the abdominal insert (free FE, no segment's: table 2.3 lists it apart, 1.455 kg) on top of
+    // the multibody dummy's 83.155 kg.
+    auto insert_node = [&](std::size_t n) { return m.fe.models[static_cast<std::size_t>(m.fe.node_model[n])].name == "/DoTSID/Abdomen_fem"; };
+    double hybrid = 0, multibody = 0, insert = 0;
     for (const auto& b : m.bodies)
         if (b.system == m.bodies[static_cast<std::size_t>(body(m, "/DoTSID/Pelvis_bod"))].system) hybrid += b.mass;
     for (std::size_t n = 0; n < m.fe.node_ids.size(); ++n)
         if (!m.fe.node_supported[n] && m.fe.models[static_cast<std::size_t>(m.fe.node_model[n])].name.rfind("/DoTSID/", 0) == 0)
-            hybrid += m.fe.mass[n];
+            (insert_node(n) ? insert : hybrid) += m.fe.mass[n];
     for (const auto& b : mb.bodies) multibody += b.mass;
     EXPECT_NEAR(hybrid, multibody, 1e-9 * multibody);
-    // ... and its centre of gravity in the reference position is the multibody dummy's
+    EXPECT_NEAR(insert, 1.455, 5e-4 * 1.455);
+    occ_test::record(occ_test::current_test(), "whole hybrid dummy with the insert, kg", hybrid + insert, 84.61, "kg");
+    // ... and its centre of gravity in the reference position (the insert left out) is the multibody dummy's
     auto centre = [](const solver::Model& model, bool with_fe) {
         solver::mb::MbState st;
         solver::mb::init(model, st);
@@ -152,7 +162,8 @@ TEST(DotsidHybrid, SegmentsReachTheTableToThreeDigits) {
             if (model.bodies[b].system == 0) mass += model.bodies[b].mass, c += model.bodies[b].mass * st.body_com[b];
         if (with_fe)
             for (std::size_t n = 0; n < model.fe.node_ids.size(); ++n)
-                if (!model.fe.node_supported[n] && model.fe.models[static_cast<std::size_t>(model.fe.node_model[n])].system == 0)
+                if (!model.fe.node_supported[n] && model.fe.models[static_cast<std::size_t>(model.fe.node_model[n])].system == 0 &&
+                    model.fe.models[static_cast<std::size_t>(model.fe.node_model[n])].name != "/DoTSID/Abdomen_fem")
                     mass += model.fe.mass[n], c += model.fe.mass[n] * Vec3(model.fe.x0[3 * n], model.fe.x0[3 * n + 1], model.fe.x0[3 * n + 2]);
         return Vec3(c / mass);
     };
