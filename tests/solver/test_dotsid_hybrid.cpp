@@ -151,7 +151,8 @@ TEST(DotsidHybrid, SegmentsReachTheTableToThreeDigits) {
     for (const auto& b : mb.bodies) multibody += b.mass;
     EXPECT_NEAR(hybrid, multibody, 1e-9 * multibody);
     EXPECT_NEAR(insert, 1.455, 5e-4 * 1.455);
-    occ_test::record(occ_test::current_test(), "whole hybrid dummy with the insert, kg", hybrid + insert, 84.61, "kg");
+    occ_test::record(occ_test::current_test(), "whole hybrid dummy with the insert vs 83.155 + 1.455 kg (section 1's about 84.6)",
+                     std::abs(hybrid + insert - 84.61) / 84.61, 5e-4, "relative");
     // ... and its centre of gravity in the reference position (the insert left out) is the multibody dummy's
     auto centre = [](const solver::Model& model, bool with_fe) {
         solver::mb::MbState st;
@@ -253,16 +254,18 @@ void runs_and_balances_its_energy(const LgiRun& r, const std::string& test) {
 }
 
 // Momentum: the impactor (probe and plates, one rigid body along y) loses exactly the impulse
-// of the two plate contacts (OUTPUT_CONTACT: the force on the dummy's nodes), to 1 % (the
+// of the three plate contacts (OUTPUT_CONTACT: the force on the dummy's nodes), to 1 % (the
 // outputs sampled every 0.1 ms, the trapezoidal rule over them); and the dummy's effective mass,
 // from the impactor's speed change as if the two ended at one speed, lies between the struck
 // side's parts (ribs and pelvis: 25 kg) and the whole dummy (83.2 kg).
 void impactor_loses_the_contacts_impulse(const LgiRun& r, const std::string& test) {
     const std::vector<double> t = r.file->time(), v = r.file->component("Probe_vel", "Y"),
                               ft = r.file->component("ThoraxPlate_contact", "Y"),
-                              fp = r.file->component("PelvisPlate_contact", "Y");
+                              fp = r.file->component("PelvisPlate_contact", "Y"),
+                              fa = r.file->component("AbdomenPlate_contact", "Y");   // the insert, from 27 ms
     double impulse = 0;
-    for (std::size_t i = 1; i < t.size(); ++i) impulse += 0.5 * (t[i] - t[i - 1]) * (ft[i] + ft[i - 1] + fp[i] + fp[i - 1]);
+    for (std::size_t i = 1; i < t.size(); ++i)
+        impulse += 0.5 * (t[i] - t[i - 1]) * (ft[i] + ft[i - 1] + fp[i] + fp[i - 1] + fa[i] + fa[i - 1]);
     const double m = 35.95, dp = m * (v.back() - v.front());   // along y: v0 = -6.3, slowing: dp > 0
     ASSERT_GT(dp, 10.0);
     // the force on the dummy is along -y: the impactor feels +y

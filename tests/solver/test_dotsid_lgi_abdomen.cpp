@@ -208,7 +208,7 @@ struct Frames {
 // the body's 64 mm); and its centre of mass stays over the pelvis' top (PelvisTop_srf: x -0.150
 // .. 0.110, |y| < 0.180 in the pelvis frame). The right side is open: no jacket (docs/dotsid.md
 // 9.6), so the side the plate does not strike is not bounded node by node; its largest overhang
-// beyond the pelvis' side is recorded.
+// beyond the pelvis' side is recorded (and bounded by the insert's half width: it does not leave).
 void insert_stays_in_its_cavity(const LgiRun& r, const std::string& t, double bound) {
     const solver::Model& m = r.model;
     ASSERT_EQ(r.file->n_nodes(), m.fe.node_ids.size());
@@ -221,7 +221,7 @@ void insert_stays_in_its_cavity(const LgiRun& r, const std::string& t, double bo
     std::sort(all.begin(), all.end());
     all.erase(std::unique(all.begin(), all.end()), all.end());
     const double half = 0.5 * part_thickness(m, "/DoTSID/Abdomen_fem/AbdomenSkin_prt");
-    double below = 0, above = 0, inside = 0, off = 0, overhang = 0;
+    double below = 0, above = 0, inside = 0, off = -1e9, overhang = 0;
     for (std::size_t k = 0; k < f.frames; ++k) {
         Vec3 c = Vec3::Zero();
         double mass = 0;
@@ -248,11 +248,13 @@ void insert_stays_in_its_cavity(const LgiRun& r, const std::string& t, double bo
     occ_test::record(t, r.deck + ": insert skin above the thorax bottom, m", above, bound, "m");
     occ_test::record(t, r.deck + ": insert skin inside the lumbar column, m", inside, bound, "m");
     occ_test::record(t, r.deck + ": insert centre of mass beyond the pelvis' top (negative: over it), m", off, 0, "m");
-    occ_test::record(t, r.deck + ": insert skin beyond the pelvis skin's side (not asserted: no jacket), m", overhang, 0.181, "m");
+    occ_test::record(t, r.deck + ": insert skin beyond the pelvis skin's side (open: no jacket; bound its own half width), m",
+                     overhang, 0.1695, "m");
     EXPECT_LT(below, bound) << r.deck;
     EXPECT_LT(above, bound) << r.deck;
     EXPECT_LT(inside, bound) << r.deck;
     EXPECT_LT(off, 0.0) << r.deck;
+    EXPECT_LT(overhang, 0.1695) << r.deck;
 }
 
 }  // namespace
@@ -260,9 +262,9 @@ void insert_stays_in_its_cavity(const LgiRun& r, const std::string& t, double bo
 // The insert is free FE (supported on nothing, no segment's: the compensation leaves it alone) and
 // weighs the table's 1.455 kg (to 3 digits); it starts on the pelvis' top (its skin's face 0.5 mm
 // above it less half its thickness: not into it) and under the thorax's bottom; the pre-stressed
-// start settles it onto the pelvis without letting it fall: its centre of mass sinks by less than
-// 1 mm (its weight, 14 N over the 0.055 m^2 of its bottom, compresses 103 mm of foam of 0.2 MPa by
-// 0.13 mm; the penalty's spring adds less), and not at all through the surface.
+// start settles it onto the pelvis without letting it fall (the run tests below: its centre of mass
+// sinks by less than 0.4 mm: its weight, 14 N over the 0.055 m^2 of its bottom, compresses 103 mm of
+// foam of 0.2 MPa by 0.13 mm; the penalty's spring adds less).
 TEST(DotsidAbdomen, FreeInsertWeighsItsRowAndRestsOnThePelvis) {
     const solver::Model m = compile_deck(kLgiDir + "lgi_00_100_00.xml");
     const std::string t = occ_test::current_test();
@@ -297,7 +299,9 @@ TEST(DotsidAbdomen, FreeInsertWeighsItsRowAndRestsOnThePelvis) {
 namespace {
 
 // The pre-stressed start: the insert's centre of mass at TIME_START (kinematics frame 0) against
-// its mesh position; its lowest skin face against the pelvis' top.
+// its mesh position. Resting, it sinks by its foam's strain under its weight, 0.13 mm; unsupported,
+// it would fall at the settling's terminal speed g / alpha (alpha = 20 / 50 ms, the settling's
+// mass-proportional damping: 25 mm/s), 1.2 mm over the 50 ms; the bound, 0.4 mm, lies between.
 void settles_without_falling(const LgiRun& r, const std::string& t) {
     const solver::Model& m = r.model;
     const Frames f(*r.file);
@@ -311,9 +315,9 @@ void settles_without_falling(const LgiRun& r, const std::string& t) {
         z1 += mn * (f.in_body(m, pelvis, 0, n).z() + 0.086);   // the pelvis frame is the H-point's, 0.086 above the seat
     }
     const double sink = (z0 - z1) / mass;
-    occ_test::record(t, r.deck + ": insert's sink during the pre-stressed start, m", sink, 1e-3, "m");
+    occ_test::record(t, r.deck + ": insert's sink during the pre-stressed start, m", sink, 4e-4, "m");
     EXPECT_GT(sink, 0.0) << "the insert did not settle onto the pelvis";
-    EXPECT_LT(sink, 1e-3);
+    EXPECT_LT(sink, 4e-4);
 }
 
 }  // namespace
@@ -360,7 +364,7 @@ TEST(DotsidAbdomen, Lgi_00_100_00_AbdomenLeadsAndTheInsertStaysInPlace) {
     const double abd100 = onset(time, r->file->component("AbdomenPlate_contact", "RES"), 100.0),
                  thx100 = onset(time, r->file->component("ThoraxPlate_contact", "RES"), 100.0),
                  pel100 = onset(time, r->file->component("PelvisPlate_contact", "RES"), 100.0);
-    occ_test::record(t, "abdomen plate's 100 N before the thorax plate's, s", thx100 - abd100, 0, "s");
+    occ_test::record(t, "abdomen plate's 100 N less the thorax plate's (abdomen first: negative), s", abd100 - thx100, 0, "s");
     EXPECT_LT(abd100, thx100);
     EXPECT_LT(abd100, pel100);
     // The insert: settled without falling, retained by its cavity. The bound, 5 mm: a quarter of
