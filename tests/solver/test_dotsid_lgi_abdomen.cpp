@@ -205,8 +205,8 @@ struct Frames {
 // The insert stays in its cavity: at every kinematics frame (1 ms) no node of its skin lies more
 // than `bound` below the pelvis' top (pelvis frame), above the thoracic spine's bottom (thorax
 // frame) or inside the lumbar column (the hole's walls against either lumbar body's axis, over
-// the body's 64 mm); and its centre of mass stays over the pelvis' top (PelvisTop_srf: x -0.150
-// .. 0.110, |y| < 0.180 in the pelvis frame). The right side is open: no jacket (docs/dotsid.md
+// the body's 64 mm); and its centre of mass stays over the pelvis' plan (x -0.150 .. 0.110,
+// |y| < 0.180 in the pelvis frame; PelvisTop_srf reaches beyond it). The right side is open: no jacket (docs/dotsid.md
 // 9.6), so the side the plate does not strike is not bounded node by node; its largest overhang
 // beyond the pelvis' side is recorded (and bounded by the insert's half width: it does not leave).
 void insert_stays_in_its_cavity(const LgiRun& r, const std::string& t, double bound) {
