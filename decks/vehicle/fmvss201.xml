@@ -4,7 +4,7 @@
   FMVSS 201 pole test (thesis 5.2, dotsid-data.md section 4): the struck vehicle, 1697 kg with
   the hybrid DoTSID in the driver's seat, moving sideways at 29 km/h (8.06 m/s) into a rigid
   pole of 254 mm diameter at the driver's seat. The simplified struck side of
-  vehicle_env.xml (vehicle body, seat, rigid door with FE trim and armrest). docs/dotsid.md 14.
+  vehicle_env.xml (vehicle body, seat, rigid door with FE trim and armrest). docs/dotsid.md 16.
 
   The run is in the frame of the vehicle's initial motion (Galilean: that frame is inertial,
   and everything here is the same in it): the vehicle and the dummy start at rest and the pole

@@ -4,7 +4,7 @@
   FMVSS 214 dynamic side impact (thesis 5.1, dotsid-data.md section 4): a 1358 kg moving
   deformable barrier (MDB) into the left side of a stationary 1697 kg vehicle, the hybrid
   DoTSID in the struck-side front seat. The simplified struck side of vehicle_env.xml (vehicle
-  body, seat, rigid door with FE trim and armrest). docs/dotsid.md 14.
+  body, seat, rigid door with FE trim and armrest). docs/dotsid.md 16.
 
   The choice: (a), the barrier as a body that strikes a door and a vehicle that both move, not
   (b), a door driven by a prescribed velocity profile. Why: the vehicle has no measured door

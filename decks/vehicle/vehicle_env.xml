@@ -3,7 +3,7 @@
   The simplified struck side of a vehicle that the FMVSS 214 and FMVSS 201 decks share (thesis
   chapter 5; the source used a GM finite-element vehicle model that is not available): the
   vehicle body, the seat and the front door with its trim and armrest, around the hybrid
-  DoTSID seated as in the LGI tests. System /Vehicle. docs/dotsid.md section 14.
+  DoTSID seated as in the LGI tests. System /Vehicle. docs/dotsid.md section 16.
 
   Frames: the vehicle body's frame is the dummy's seat frame at the start (origin on the seat
   surface under the H-point, x forward, y towards the struck (left, driver's) side, z up); the
@@ -39,7 +39,7 @@
     crush (8 kN at 10 mm, 10 kN at 80 mm, bottomed by 120 mm; plastic). Not an FE foam block:
     the pelvis skin folded under a crushing foam face at 8 to 11 m/s (inverted shells, 25 to
     37 ms in), where it stands the LGI and EBS plates' rigid faces. Materials and the reasons
-    for the sizes: docs/dotsid.md 14.1 and decks/tools/dotsid_mesh.cpp.
+    for the sizes: docs/dotsid.md 16.1 and decks/tools/dotsid_mesh.cpp.
   - The door's outer face at y = 0.536 (a 120 mm door from the inner panel at 0.416): the
     case decks put what strikes it there (a pole, a barrier).
 

@@ -91,6 +91,11 @@ TEST(DotsidHybrid, NoElementStartsBadlyShaped) {
     const solver::Model m = compile_deck(kLgi);
     const std::vector<solver::fe::PartQuality> q = solver::fe::part_quality(m.fe);
     ASSERT_GE(q.size(), 5u);
+    // every part of the dummy is judged, the abdominal insert's foam and skin too
+    for (const char* part : {"/DoTSID/Abdomen_fem/AbdomenFoam_prt", "/DoTSID/Abdomen_fem/AbdomenSkin_prt"})
+        EXPECT_TRUE(std::any_of(q.begin(), q.end(), [&](const solver::fe::PartQuality& p) {
+            return m.fe.parts[static_cast<std::size_t>(p.part)].name == part;
+        })) << part << " is not judged";
     const std::string t = occ_test::current_test();
     for (const auto& p : q) {
         const std::string& name = m.fe.parts[static_cast<std::size_t>(p.part)].name;
@@ -133,16 +138,22 @@ TEST(DotsidHybrid, SegmentsReachTheTableToThreeDigits) {
         upper += segment(m.bodies[static_cast<std::size_t>(body(m, name))]).mass;
     EXPECT_NEAR(upper, 29.600, 0.05);
     EXPECT_NEAR(segment(m.bodies[static_cast<std::size_t>(body(m, "/DoTSID/Pelvis_bod"))]).mass, 13.845, 0.005);
-    // Whole dummy: the bodies the kernel moves plus every free FE node of the dummy's FE models.
-    double hybrid = 0, multibody = 0;
+    // Whole dummy: the bodies the kernel moves plus every free FE node of the dummy's FE models;
+    // the abdominal insert (free FE, no segment's: table 2.3 lists it apart, 1.455 kg) on top of
+    // the multibody dummy's 83.155 kg.
+    auto insert_node = [&](std::size_t n) { return m.fe.models[static_cast<std::size_t>(m.fe.node_model[n])].name == "/DoTSID/Abdomen_fem"; };
+    double hybrid = 0, multibody = 0, insert = 0;
     for (const auto& b : m.bodies)
         if (b.system == m.bodies[static_cast<std::size_t>(body(m, "/DoTSID/Pelvis_bod"))].system) hybrid += b.mass;
     for (std::size_t n = 0; n < m.fe.node_ids.size(); ++n)
         if (!m.fe.node_supported[n] && m.fe.models[static_cast<std::size_t>(m.fe.node_model[n])].name.rfind("/DoTSID/", 0) == 0)
-            hybrid += m.fe.mass[n];
+            (insert_node(n) ? insert : hybrid) += m.fe.mass[n];
     for (const auto& b : mb.bodies) multibody += b.mass;
     EXPECT_NEAR(hybrid, multibody, 1e-9 * multibody);
-    // ... and its centre of gravity in the reference position is the multibody dummy's
+    EXPECT_NEAR(insert, 1.455, 5e-4 * 1.455);
+    occ_test::record(occ_test::current_test(), "whole hybrid dummy with the insert vs 83.155 + 1.455 kg (section 1's about 84.6)",
+                     std::abs(hybrid + insert - 84.61) / 84.61, 5e-4, "relative");
+    // ... and its centre of gravity in the reference position (the insert left out) is the multibody dummy's
     auto centre = [](const solver::Model& model, bool with_fe) {
         solver::mb::MbState st;
         solver::mb::init(model, st);
@@ -152,7 +163,8 @@ TEST(DotsidHybrid, SegmentsReachTheTableToThreeDigits) {
             if (model.bodies[b].system == 0) mass += model.bodies[b].mass, c += model.bodies[b].mass * st.body_com[b];
         if (with_fe)
             for (std::size_t n = 0; n < model.fe.node_ids.size(); ++n)
-                if (!model.fe.node_supported[n] && model.fe.models[static_cast<std::size_t>(model.fe.node_model[n])].system == 0)
+                if (!model.fe.node_supported[n] && model.fe.models[static_cast<std::size_t>(model.fe.node_model[n])].system == 0 &&
+                    model.fe.models[static_cast<std::size_t>(model.fe.node_model[n])].name != "/DoTSID/Abdomen_fem")
                     mass += model.fe.mass[n], c += model.fe.mass[n] * Vec3(model.fe.x0[3 * n], model.fe.x0[3 * n + 1], model.fe.x0[3 * n + 2]);
         return Vec3(c / mass);
     };
@@ -242,16 +254,18 @@ void runs_and_balances_its_energy(const LgiRun& r, const std::string& test) {
 }
 
 // Momentum: the impactor (probe and plates, one rigid body along y) loses exactly the impulse
-// of the two plate contacts (OUTPUT_CONTACT: the force on the dummy's nodes), to 1 % (the
+// of the three plate contacts (OUTPUT_CONTACT: the force on the dummy's nodes), to 1 % (the
 // outputs sampled every 0.1 ms, the trapezoidal rule over them); and the dummy's effective mass,
 // from the impactor's speed change as if the two ended at one speed, lies between the struck
 // side's parts (ribs and pelvis: 25 kg) and the whole dummy (83.2 kg).
 void impactor_loses_the_contacts_impulse(const LgiRun& r, const std::string& test) {
     const std::vector<double> t = r.file->time(), v = r.file->component("Probe_vel", "Y"),
                               ft = r.file->component("ThoraxPlate_contact", "Y"),
-                              fp = r.file->component("PelvisPlate_contact", "Y");
+                              fp = r.file->component("PelvisPlate_contact", "Y"),
+                              fa = r.file->component("AbdomenPlate_contact", "Y");   // the insert, from 27 ms
     double impulse = 0;
-    for (std::size_t i = 1; i < t.size(); ++i) impulse += 0.5 * (t[i] - t[i - 1]) * (ft[i] + ft[i - 1] + fp[i] + fp[i - 1]);
+    for (std::size_t i = 1; i < t.size(); ++i)
+        impulse += 0.5 * (t[i] - t[i - 1]) * (ft[i] + ft[i - 1] + fp[i] + fp[i - 1] + fa[i] + fa[i - 1]);
     const double m = 35.95, dp = m * (v.back() - v.front());   // along y: v0 = -6.3, slowing: dp > 0
     ASSERT_GT(dp, 10.0);
     // the force on the dummy is along -y: the impactor feels +y

@@ -1,4 +1,4 @@
-// The vehicle applications (decks/vehicle/, thesis chapter 5; docs/dotsid.md section 14): what
+// The vehicle applications (decks/vehicle/, thesis chapter 5; docs/dotsid.md section 16): what
 // must hold whatever the calibration of the simplified vehicle. FMVSS 201: the pole's impulse
 // is the momentum the vehicle, its door and the dummy gain (the run is in the frame of the
 // vehicle's initial motion, where the pole comes at it); FMVSS 214: the barrier's momentum is
