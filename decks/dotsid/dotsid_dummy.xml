@@ -68,6 +68,7 @@
          source, here surfaces on those bodies (MB_FE below). docs/dotsid.md 9.6. -->
     <FE_MODEL ID="4" NAME="Abdomen_fem">
       <CRDSYS_OBJECT_1.MB BODY="Pelvis_bod"/>
+      <CONTROL_FE_TIME_STEP MAX_STEP="#FE_MAX_STEP"/>
       <INCLUDE FILE="mesh/abdomen.xml"/>
       <!-- AbdomenFoam: FOAM, Johnson-Cook D = 0.1, p = 0.1, rho 205 (table F1) -->
       <MATERIAL.FOAM ID="1" NAME="AbdomenFoam_mat" DENSITY="205" LOAD_FUNC="AbdomenFoam_fun" HYS_MODEL="2"

@@ -130,6 +130,8 @@
 
     <FE_MODEL ID="1" NAME="Door_fem">
       <CRDSYS_OBJECT_1.MB BODY="Door_bod"/>
+      <!-- the dummy's FE step (docs/dotsid.md 10.3): the trim's contacts with the arm foam are penalties -->
+      <CONTROL_FE_TIME_STEP MAX_STEP="#FE_MAX_STEP"/>
       <INCLUDE FILE="mesh/door_trim.xml"/>
       <MATERIAL.FOAM ID="1" NAME="DoorTrim_mat" DENSITY="100" LOAD_FUNC="DoorTrim_fun" HYS_MODEL="2"/>
       <PROPERTY.SOLID8 ID="1" NAME="Door_prp"/>
