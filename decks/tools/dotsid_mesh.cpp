@@ -1,11 +1,11 @@
-// dotsid_mesh: writes the finite-element meshes of the hybrid DoTSID and of the linear guided
-// impactor (LGI) as MADYMO_INCLUDE files: node and element tables and the GROUP_FE node sets
+// dotsid_mesh: writes the finite-element meshes of the hybrid DoTSID, of the linear guided
+// impactor (LGI) and of the sled barrier's foam blocks as MADYMO_INCLUDE files: node and element tables and the GROUP_FE node sets
 // the decks support or load. Materials, properties, parts' physics and supports are in the
 // decks (decks/dotsid/dotsid_dummy.xml, decks/lgi/lgi_impactor.xml); this program owns only
 // geometry. Every dimension is documented in docs/dotsid.md section 9; each mesh is written in
 // the frame of the body it belongs to (the FE_MODEL's CRDSYS_OBJECT_1.MB places it there).
 //
-//   dotsid_mesh OUTDIR        writes OUTDIR/dotsid/mesh/*.xml and OUTDIR/lgi/mesh/*.xml
+//   dotsid_mesh OUTDIR        writes OUTDIR/dotsid/mesh/*.xml, OUTDIR/lgi/mesh/*.xml and OUTDIR/sled/mesh/*.xml
 //
 // The committed meshes are its output for OUTDIR = decks/; a test (tests/decks) regenerates them
 // and checks they are identical, byte for byte.
@@ -307,11 +307,41 @@ Mesh lgi_plate(double width, double height, int nx, int nz) {
     return m;
 }
 
+// ---------------------------------------------------------------------------------------
+// Sled barrier (test 16, decks/sled/): a foam block on its backing plate, in the plate body's
+// frame: origin at the centre of the plate's front face, the block from y = -depth (its struck
+// face, normal -y, towards the dummy's left side) back to y = 0 (on the plate), x across the
+// dummy's front-to-back, z up. Cells nx x ny x nz (cubes of 25 mm). Part 1 the foam (HEXA8). Node set Back_nod: the face on the plate (supported).
+// Dimensions and reasons: docs/dotsid.md, the sled section.
+// ---------------------------------------------------------------------------------------
+Mesh sled_foam_block(double width, double height, double depth, int nx, int ny, int nz) {
+    std::vector<double> xs, ys, zs;
+    lines(xs, -0.5 * width, 0.5 * width, nx), lines(ys, -depth, 0.0, ny), lines(zs, -0.5 * height, 0.5 * height, nz);
+    Mesh m;
+    const Block blk = hex_block(m, xs, ys, zs, 1, [](double, double, double) { return true; },
+                                [](double x, double y, double z) { return P3{x, y, z}; });
+    m.node_sets.push_back({"Back_nod", block_nodes(blk, [](double, double y, double) { return near(y, 0.0); })});
+    return m;
+}
+
+void write_sled_meshes(const std::filesystem::path& out) {
+    // 25 mm cells: the faces 300 mm across (x), the thorax block 350 mm high, the abdomen 75, the pelvis 225
+    write(out / "sled/mesh/foam_block_300x350x100.xml",
+          "Sled barrier thorax foam block, 300 x 350 mm face, 100 mm deep (part 1, HEXA8), backing plate frame, struck face normal -y.",
+          sled_foam_block(0.300, 0.350, 0.100, 12, 4, 14));
+    write(out / "sled/mesh/foam_block_300x75x100.xml",
+          "Sled barrier abdomen foam block, 300 x 75 mm face, 100 mm deep (part 1, HEXA8), backing plate frame, struck face normal -y.",
+          sled_foam_block(0.300, 0.075, 0.100, 12, 4, 3));
+    write(out / "sled/mesh/foam_block_300x225x100.xml",
+          "Sled barrier pelvis foam block, 300 x 225 mm face, 100 mm deep (part 1, HEXA8), backing plate frame, struck face normal -y.",
+          sled_foam_block(0.300, 0.225, 0.100, 12, 4, 9));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     if (argc != 2) {
-        std::fprintf(stderr, "usage: dotsid_mesh OUTDIR   (writes OUTDIR/dotsid/mesh/*.xml and OUTDIR/lgi/mesh/*.xml)\n");
+        std::fprintf(stderr, "usage: dotsid_mesh OUTDIR   (writes OUTDIR/dotsid/mesh, OUTDIR/lgi/mesh and OUTDIR/sled/mesh *.xml)\n");
         return 2;
     }
     const std::filesystem::path out = argv[1];
@@ -323,6 +353,7 @@ int main(int argc, char** argv) {
               lgi_plate(0.150, 0.150, 6, 6));
         write(out / "lgi/mesh/plate_150x80.xml", "LGI impactor plate face, 150 x 80 mm (part 1, QUAD4), plate body frame, normal -y.",
               lgi_plate(0.150, 0.080, 6, 4));
+        write_sled_meshes(out);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "dotsid_mesh: %s\n", e.what());
         return 1;

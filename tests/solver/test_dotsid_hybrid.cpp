@@ -77,7 +77,7 @@ TEST(DotsidHybrid, MeshesRegenerateIdentically) {
         ++files;
     }
     EXPECT_GE(files, 5);
-    for (const char* dir : {"decks/dotsid/mesh", "decks/lgi/mesh"})
+    for (const char* dir : {"decks/dotsid/mesh", "decks/lgi/mesh", "decks/sled/mesh"})
         for (const auto& e : fs::directory_iterator(fs::path(kSource) / dir))
             EXPECT_TRUE(fs::exists(out / fs::relative(e.path(), fs::path(kSource) / "decks")))
                 << e.path() << " is committed but no longer generated";
