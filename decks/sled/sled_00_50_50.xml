@@ -25,8 +25,8 @@
   - No jacket: the thorax block strikes the arm foam directly (as the LGI and EBS decks).
   - The rest as the LGI decks: left side only, the legs hanging on their hips (no thigh flesh:
     the pelvis block meets only the pelvis skin), a frictionless rail.
-  - 60 ms: the run-up's 5, then 55 ms of impact; the pelvis is at the sled's speed 15 ms after
-    the first contact, the T12 25 ms after.
+  - 60 ms: the run-up's 5, then 55 ms of impact; the pelvis is at the sled's speed 20 ms after
+    the run-up, the T12 28 ms after.
 -->
 <MADYMO RELEASE="R2021">
   <RUNID>Hybrid DoTSID, sled with deformable barrier 00/50/50, 32767 kg at 10.2 m/s (thesis test 16)</RUNID>

@@ -5,8 +5,8 @@
 // closes on the work the sled did; each block's load starts when the geometry and the speed say;
 // the thorax is struck first, the pelvis only once its block arrives, the ribs before the spine;
 // no block is crushed through its depth; and a sled of 32767 kg is a prescribed motion, so the
-// dummy ends carried at about the sled's speed. One run to kEnd = 30 ms: the T12 has caught up
-// with the sled by 25 ms.
+// dummy ends carried at about the sled's speed. One run to kEnd = 35 ms: the 5 ms run-up and
+// 30 ms of impact (the T12 has caught up with the sled 28 ms after the run-up).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -28,6 +28,7 @@
 #include "solver/model/compile.hpp"
 #include "solver/simulation.hpp"
 #include "support/verification.hpp"
+#include "test_deck_util.hpp"
 
 namespace fs = std::filesystem;
 using namespace occ;
@@ -36,7 +37,7 @@ namespace {
 
 const std::string kDeck = std::string(OCC_SOURCE_DIR) + "/decks/sled/sled_00_50_50.xml";
 constexpr double kRamp = 0.005;  // s: the run-up (SLED_RAMP): the sled free and at its speed from then on
-constexpr double kEnd = kRamp + 0.030;   // s: the test run's end (the T12 at the sled's speed 25 ms after the run-up)
+constexpr double kEnd = kRamp + 0.030;   // s: the test run's end (the T12 at the sled's speed 28 ms after the run-up)
 constexpr double kDepth = 0.100;         // the blocks' depth, m (decks/sled/mesh)
 const std::string kThoraxBlock = "/Sled/ThoraxBlock_fem/Foam_prt", kAbdomenBlock = "/Sled/AbdomenBlock_fem/Foam_prt",
                   kPelvisBlock = "/Sled/PelvisBlock_fem/Foam_prt", kArmFoam = "/DoTSID/ArmFoam_L_fem/ArmFoam_prt",
@@ -86,14 +87,11 @@ std::pair<double, double> z_range(const solver::Model& m, const std::string& par
     return {lo, hi};
 }
 
-// The first sample from which |x| stays above `level` for `hold` samples (the size when never).
-std::size_t onset(const std::vector<double>& x, double level, int hold = 3) {
-    for (std::size_t i = 0; i + static_cast<std::size_t>(hold) <= x.size(); ++i) {
-        bool above = true;
-        for (int k = 0; k < hold; ++k) above = above && std::abs(x[i + static_cast<std::size_t>(k)]) > level;
-        if (above) return i;
-    }
-    return x.size();
+// The first sample from which |x| stays above `level` for three samples (the size when never):
+// test_deck_util.hpp's onset, as a sample index.
+std::size_t onset(const std::vector<double>& t, const std::vector<double>& x, double level) {
+    const double at = occ::solver::testing::onset(t, x, level);
+    return static_cast<std::size_t>(std::find(t.begin(), t.end(), at) - t.begin());
 }
 
 struct SledRun {
@@ -147,8 +145,8 @@ const SledRun& sled_run() {
 // (scaled Jacobian above 0.5, aspect ratio below 4: DotsidHybrid.NoElementStartsBadlyShaped's
 // thresholds, which compiles the LGI deck and so never sees these parts); the blocks' struck
 // faces lie ahead of the thorax block's by the stagger code 00/50/50 (to 1e-9 m: the deck's
-// arithmetic), each block is its mesh's 100 mm deep, the first block to arrive starts 2 mm
-// (SLED_GAP) from what it strikes, and the thorax block is that one (the arm foam stands 85 mm
+// arithmetic), each block is its mesh's 100 mm deep, the first block to arrive is 2 mm
+// (SLED_GAP) from what it strikes when the run-up ends, and the thorax block is that one (the arm foam stands 85 mm
 // proud of the pelvis skin, more than the pelvis block's 50 mm lead); the abdomen block passes
 // between the pelvis and the arm foam; the impactor weighs the thesis' 32767 kg, the sled body,
 // plates and foam together (to 1e-12 relative).
@@ -173,8 +171,10 @@ TEST(DotsidSled, BarrierPartsStartWellShapedWhereTheStaggerPutsThem) {
         EXPECT_NEAR(face_y(m, b, true) - face_y(m, b, false), kDepth, 1e-9) << b;
     }
     const double gap_thorax = yt - face_y(m, kArmFoam, true), gap_pelvis = yp - face_y(m, kPelvisSkin, true);
-    occ_test::record(test, "thorax block to arm foam at the start, m", gap_thorax, 0.002, "m");
-    EXPECT_NEAR(gap_thorax, 0.002, 1e-9);
+    // the run-up's travel under the triangular pulse is v0 T / 2: 2 mm left when the sled is free
+    const double runup = 10.2 * kRamp / 2;
+    occ_test::record(test, "thorax block to arm foam at the start, less the run-up, m", gap_thorax - runup, 0.002, "m");
+    EXPECT_NEAR(gap_thorax - runup, 0.002, 1e-9);
     EXPECT_GT(gap_pelvis, gap_thorax + 0.02) << "the pelvis block would strike first";
     const auto abdomen = z_range(m, kAbdomenBlock), pelvis = z_range(m, kPelvisSkin), arm = z_range(m, kArmFoam);
     EXPECT_LT(pelvis.second, abdomen.first);
@@ -260,7 +260,8 @@ void energy_balances_on_the_sleds_work(const SledRun& r, const std::string& test
 // deforms before its block arrives when the body under it is already loaded); the thorax block
 // strikes first (2 mm after the run-up: 0.2 ms at 10.2 m/s), the pelvis block after the sled's 50 mm stagger
 // less the 85 - 50 mm the arm foam stands proud (37 mm: 3.6 ms). The abdomen block strikes
-// nothing (no abdomen yet): below 1 N throughout.
+// nothing (no abdomen yet): below 1 N throughout the test's 35 ms (in the deck's 60 ms run the
+// arm foam and the pelvis' top, carried and turned, first brush it at 43 ms).
 struct Strike {
     std::string load, block, target, body_pos;
 };
@@ -273,7 +274,7 @@ std::map<std::string, std::size_t> contacts_start_when_the_geometry_closes(const
                             Strike{"PelvisBlock_load", kPelvisBlock, kPelvisSkin, "PelvisSide_pos"}}) {
         const double gap = face_y(r.model, s.block, false) - face_y(r.model, s.target, true);
         EXPECT_GT(gap, 0.0) << s.load << " starts penetrating";
-        const std::size_t i = onset(r.file->component(s.load, "RES"), 1.0);
+        const std::size_t i = onset(t, r.file->component(s.load, "RES"), 1.0);
         EXPECT_LT(i, t.size()) << s.load << " never starts (gap " << gap << " m)";
         if (i == 0 || i >= t.size()) continue;
         on[s.load] = i;
@@ -305,8 +306,8 @@ void events_in_their_order(const SledRun& r, const std::string& test, const std:
     const std::vector<double> t = r.file->time();
     EXPECT_LT(on.at("ThoraxBlock_load"), on.at("PelvisBlock_load"));
     const double g = 9.81;
-    const std::size_t rib = std::min(onset(r.file->component("Rib_up_acc", "Y"), 10 * g), onset(r.file->component("Rib_low_acc", "Y"), 10 * g));
-    const std::size_t spine = onset(r.file->component("T12_acc", "Y"), 10 * g);
+    const std::size_t rib = std::min(onset(t, r.file->component("Rib_up_acc", "Y"), 10 * g), onset(t, r.file->component("Rib_low_acc", "Y"), 10 * g));
+    const std::size_t spine = onset(t, r.file->component("T12_acc", "Y"), 10 * g);
     ASSERT_LT(rib, t.size());
     ASSERT_LT(spine, t.size());
     std::printf("ribs rise (10 g) at %.2f ms, T12 at %.2f ms\n", t[rib] * 1e3, t[spine] * 1e3);
@@ -360,7 +361,7 @@ void blocks_crush_within_their_depth(const SledRun& r, const std::string& test) 
 //   (both at one speed); 0.9 v0 needs M > 9 m = 750 kg, the EBS' 720 kg that the thesis found
 //   the threshold above which the dummy's response stops changing (figure 6.1). The contacts
 //   only push, so a part still slower than the sled is still pressed by its block: by kEnd the
-//   blocks have carried both up (the pelvis 15 ms, the T12 25 ms after the run-up in the deck's run).
+//   blocks have carried both up (the pelvis 20 ms, the T12 28 ms after the run-up in the deck's run).
 // - 1.5: a part ends faster than the sled by what the crushed foams give back as they unload
 //   (the sled frame's restitution e: v = v0 (1 + e)); their hysteresis (HYS_MODEL 2, unloading
 //   along the stiffer of the initial and the densified slope) returns the elastic part
