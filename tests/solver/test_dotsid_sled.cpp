@@ -174,7 +174,7 @@ TEST(DotsidSled, BarrierPartsStartWellShapedWhereTheStaggerPutsThem) {
     const double gap_thorax = yt - face_y(m, kArmFoam, true), gap_pelvis = yp - face_y(m, kPelvisSkin, true);
     // the run-up's travel under the triangular pulse is v0 T / 2: 2 mm left when the sled is free
     const double runup = 10.2 * kRamp / 2;
-    occ_test::record(test, "thorax block to arm foam at the start, less the run-up, m", gap_thorax - runup, 0.002, "m");
+    occ_test::record(test, "|thorax block to arm foam at the start, less the run-up, - 2 mm|, m", std::abs(gap_thorax - runup - 0.002), 1e-9, "m");
     EXPECT_NEAR(gap_thorax - runup, 0.002, 1e-9);
     EXPECT_GT(gap_pelvis, gap_thorax + 0.02) << "the pelvis block would strike first";
     const auto abdomen = z_range(m, kAbdomenBlock), pelvis = z_range(m, kPelvisSkin), arm = z_range(m, kArmFoam);
@@ -249,7 +249,6 @@ void energy_balances_on_the_sleds_work(const SledRun& r, const std::string& test
     EXPECT_GT(hg_low, -1e-3 * W);
     for (const char* block : {"ThoraxBlock_energy", "PelvisBlock_energy"}) {
         const double e = r.file->component(block, "Foam_prt_INTERNAL").back();
-        occ_test::record(test, std::string(block) + " internal at the end, J", e, 0, "J");
         EXPECT_GT(e, 1.0) << block;
     }
 }
@@ -390,7 +389,8 @@ void dummy_ends_at_the_sleds_speed(const SledRun& r, const std::string& test) {
     for (const char* out : {"Pelvis_vel", "T12_vel"}) {
         const double v = -r.file->component(out, "Y").back(), ratio = v / r.speed;
         std::printf("%s at %.0f ms: %.3f m/s, %.3f x the sled's initial speed\n", out, kEnd * 1e3, v, ratio);
-        occ_test::record(test, std::string(out) + " at the end / the sled's initial speed (0.9 to 1.5)", ratio, 0.9, "-");
+        occ_test::record(test, std::string(out) + " at the end / the sled's initial speed: outside 0.9 to 1.5 by (<= 0 inside)",
+                         std::max(0.9 - ratio, ratio - 1.5), 0, "-");
         EXPECT_GT(ratio, 0.9) << out;
         EXPECT_LT(ratio, 1.5) << out;
     }
