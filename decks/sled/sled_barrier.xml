@@ -170,6 +170,7 @@
     <!-- the foam blocks, each mesh in its plate's frame, the back face supported on the plate -->
     <FE_MODEL ID="1" NAME="ThoraxBlock_fem">
       <CRDSYS_OBJECT_1.MB BODY="ThoraxPlate_bod"/>
+      <CONTROL_FE_TIME_STEP MAX_STEP="#FE_MAX_STEP"/>
       <INCLUDE FILE="mesh/foam_block_300x350x100.xml"/>
       <MATERIAL.FOAM ID="1" NAME="Urethane_mat" DENSITY="#URETHANE_RHO" LOAD_FUNC="Urethane_fun" HYS_MODEL="2"/>
       <PROPERTY.SOLID8 ID="1" NAME="Foam_prp"/>
@@ -179,6 +180,7 @@
     </FE_MODEL>
     <FE_MODEL ID="2" NAME="AbdomenBlock_fem">
       <CRDSYS_OBJECT_1.MB BODY="AbdomenPlate_bod"/>
+      <CONTROL_FE_TIME_STEP MAX_STEP="#FE_MAX_STEP"/>
       <INCLUDE FILE="mesh/foam_block_300x75x100.xml"/>
       <MATERIAL.FOAM ID="1" NAME="Urethane_mat" DENSITY="#URETHANE_RHO" LOAD_FUNC="Urethane_fun" HYS_MODEL="2"/>
       <PROPERTY.SOLID8 ID="1" NAME="Foam_prp"/>
@@ -188,6 +190,7 @@
     </FE_MODEL>
     <FE_MODEL ID="3" NAME="PelvisBlock_fem">
       <CRDSYS_OBJECT_1.MB BODY="PelvisPlate_bod"/>
+      <CONTROL_FE_TIME_STEP MAX_STEP="#FE_MAX_STEP"/>
       <INCLUDE FILE="mesh/foam_block_300x225x100.xml"/>
       <MATERIAL.FOAM ID="1" NAME="Epp_mat" DENSITY="#EPP_RHO" LOAD_FUNC="Epp_fun" HYS_MODEL="2"/>
       <PROPERTY.SOLID8 ID="1" NAME="Foam_prp"/>
