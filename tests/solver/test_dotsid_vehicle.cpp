@@ -22,6 +22,7 @@
 #include "analysis/criteria.hpp"
 #include "analysis/filters.hpp"
 #include "output/h5_reader.hpp"
+#include "solver/deck_run_file.hpp"
 #include "output/h5_writer.hpp"
 #include "parser/index.hpp"
 #include "parser/reader.hpp"
@@ -79,21 +80,10 @@ VehicleRun run(const std::string& deck_file, const std::string& label, double en
     r.door_mass = body_mass(r.model, "/Vehicle/Door_bod") + fe_model_mass(r.model, "/Vehicle/Door_fem");
     r.armrest_mass = body_mass(r.model, "/Vehicle/Armrest_bod") + fe_model_mass(r.model, "/Vehicle/Armrest_fem");
     r.striker_mass = body_mass(r.model, striker);
-    std::string stem = label;
-    for (char& c : stem)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    const fs::path out = fs::temp_directory_path() / ("occ_vehicle_" + stem + "_" + std::to_string(::getpid()) + ".h5");
-    const auto t0 = std::clock();
-    {
-        output::RunWriter w(out.string(), output::RunInfo{kDecks + deck_file, "0"});
-        solver::RunOptions o;
-        o.end_time = end;
-        r.result = solver::simulate(r.model, w, o);
-    }
-    std::printf("%s: %.1f s of CPU, %lld steps\n", label.c_str(), double(std::clock() - t0) / CLOCKS_PER_SEC,
-                static_cast<long long>(r.result.steps));
-    r.cleanup = std::shared_ptr<void>(nullptr, [out](void*) { fs::remove(out); });
-    r.file = std::make_unique<output::RunFile>(out.string());
+    occ_test::DeckRunFile f = occ_test::run_deck_to_file(r.model, kDecks + deck_file, "vehicle", label, end);
+    r.result = f.result;
+    r.file = std::move(f.file);
+    r.cleanup = f.cleanup;
     return r;
 }
 
