@@ -202,7 +202,9 @@ void contacts_start_when_the_geometry_closes(const EbsRun& r, const std::string&
     for (const Strike& s : strikes) {
         const double gap = face_y(r.model, s.plate, false) - face_y(r.model, s.target, true);
         ASSERT_GT(gap, 0.0) << r.label << " " << s.load << " starts penetrating";
-        const std::size_t i = onset(r.file->component(s.load, "RES"), 1.0);
+        // the first sample with a load: a contact's force is exactly zero before it touches, and
+        // the first struck nodes bounce ahead of a plate (the penalty's restitution) for a few cycles
+        const std::size_t i = onset(r.file->component(s.load, "RES"), 1.0, 1);
         ASSERT_LT(i, t.size()) << r.label << ": " << s.load << " never starts (gap " << gap << " m)";
         ASSERT_GT(i, 0u) << r.label << ": " << s.load;
         const std::vector<double> y = r.file->component(s.body_pos, "Y");

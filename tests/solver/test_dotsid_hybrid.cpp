@@ -215,7 +215,13 @@ struct LgiRun {
 const LgiRun& lgi_run() {
     static LgiRun r = [] {
         LgiRun run;
-        const solver::Model model = compile_deck(kLgi);
+        solver::Model model = compile_deck(kLgi);
+        // Outputs at every multibody step: the first touch is a spike of one or two cycles (the
+        // plate bringing the arm foam's first nodes to its speed), after which those nodes fly
+        // ahead of it for some 60 us before the next ones engage; the deck's 0.1 ms can fall in
+        // that gap and read the onset a sample late, and would count the spike as 0.1 ms wide in
+        // the impulse.
+        model.control.output_step = model.control.time_step;
         const fs::path out = fs::temp_directory_path() / ("occ_lgi_" + std::to_string(::getpid()) + ".h5");
         {
             output::RunWriter w(out.string(), output::RunInfo{kLgi, "0"});
@@ -280,17 +286,22 @@ void impactor_loses_the_contacts_impulse(const LgiRun& r, const std::string& tes
 
 // Contact onsets against geometry and speed: the thorax plate's face (its NULL membrane 1 mm
 // thick: 0.5 mm in front of its mid-plane) starts 1.5 mm from the arm foam, so its load rises at
-// 1.5 mm / 6.3 m/s = 0.24 ms (the first 0.1 ms sample after: 0.3 ms); the pelvis plate
+// 1.5 mm / 6.3 m/s = 0.238 ms (its force shows one 10 us step later: 0.25 ms); the pelvis plate
 // touches when its face, moved by the probe's travel (the integral of its speed), meets the
 // pelvis skin, moved by the pelvis' own lateral travel: the gap closed then to within one
-// 0.1 ms sample of travel and 2 mm (the pelvis rolls as well as slides: its side's travel at
+// 0.1 ms of travel and 2 mm (the pelvis rolls as well as slides: its side's travel at
 // the plate is not quite the H-point's).
 void contacts_start_when_the_geometry_closes(const LgiRun& r, const std::string& test) {
     const std::vector<double> t = r.file->time();
-    const double thorax_on = onset(t, r.file->component("ThoraxPlate_contact", "RES"), 1.0);
-    EXPECT_GT(thorax_on, 0.0002);
-    EXPECT_LT(thorax_on, 0.0004);
-    const double pelvis_on = onset(t, r.file->component("PelvisPlate_contact", "RES"), 1.0);
+    // the first sample with a load (a contact's force is exactly zero before it touches): the
+    // first struck nodes bounce ahead of a plate (the penalty's restitution, 16 %) and the load
+    // flickers for a few cycles, so a load held over several samples comes late
+    const double thorax_on = onset(t, r.file->component("ThoraxPlate_contact", "RES"), 1.0, 1);
+    EXPECT_GT(thorax_on, 0.00023);
+    // 1.5 mm / 6.3 m/s = 0.238 ms; the penetration found at the end of that step pushes in the
+    // next one, and shows in the sample after it (0.25 ms)
+    EXPECT_LT(thorax_on, 0.000238 + 2e-5 + 1e-6);
+    const double pelvis_on = onset(t, r.file->component("PelvisPlate_contact", "RES"), 1.0, 1);
     ASSERT_LT(pelvis_on, 0.045) << "the pelvis plate never arrived";
     const std::vector<double> v = r.file->component("Probe_vel", "Y"), yp = r.file->component("Pelvis_pos", "Y");
     double travel = 0;

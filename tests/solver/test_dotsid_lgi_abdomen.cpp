@@ -163,13 +163,15 @@ double moved_until(const LgiRun& r, const std::string& output, double t1) {
     return y[i] - y.front();
 }
 
-// A plate's load (1 N, held 3 samples) starts when the probe's travel less the struck face's own
+// A plate's load (its first sample above 1 N) starts when the probe's travel less the struck face's own
 // travel has closed the gap between the plate's contact face (its 1 mm membrane's front: 0.5 mm
 // ahead of its nodes) and the struck face (a shell's or membrane's by half its thickness, a
 // solid's on its nodes): to `tol` m. Returns the onset.
 double onset_from_geometry(const LgiRun& r, const std::string& t, const std::string& contact, double gap,
                            const std::string& face_output, double tol) {
-    const double on = onset(r.file->time(), r.file->component(contact, "RES"), 1.0);
+    // the first sample with a load: a contact's force is exactly zero before it touches, and the
+    // first struck nodes bounce ahead of a plate (the penalty's restitution) for a few cycles
+    const double on = onset(r.file->time(), r.file->component(contact, "RES"), 1.0, 1);
     EXPECT_LT(on, 1.0) << r.deck << ": " << contact << " never starts";
     if (on > 1.0) return on;
     const double closed = -travel_until(r, on) + (face_output.empty() ? 0.0 : moved_until(r, face_output, on));

@@ -3,8 +3,8 @@
 // and of the dummy's. The barrier's parts start well shaped and where the stagger code puts
 // them; the sled loses exactly the impulse its foam blocks pass to the dummy; the energy balance
 // closes on the work the sled did; each block's load starts when the geometry and the speed say;
-// the thorax is struck first, the pelvis only once its block arrives, and the spine is loaded
-// from the pelvis first;
+// the thorax is struck first, the ribs rise before the spine and the pelvis, and the pelvis only
+// once its block arrives;
 // no block is crushed through its depth; and a sled of 32767 kg is a prescribed motion, so the
 // dummy ends carried at about the sled's speed. One run to kEnd = 35 ms: the 5 ms run-up and
 // 30 ms of impact (the T12 has caught up with the sled 28 ms after the run-up).
@@ -297,14 +297,12 @@ std::map<std::string, std::size_t> contacts_start_when_the_geometry_closes(const
 
 // The order of events: the thorax block's load before the pelvis block's (the geometry above);
 // the pelvis stays below 5 g until its block arrives (what moves it before is the lumbar spine's
-// pull and the bench) and exceeds 10 g after; and the load reaches the spine from the pelvis
-// first: the pelvis rises (10 g) before the ribs and more than 1 ms before the T12. Not the LGI
-// 50/00/00's order (ribs before the spine): there a rigid plate strikes the arm foam, here the
-// thorax block's urethane (90 kPa plateau) crushes the 40 kg/m^3 arm foam (40 kPa) on its
-// 0.057 m^2, about 2 kN, while the polypropylene block (0.2 to 0.3 MPa from 5 % crush) strikes
-// the pelvis skin's 0.045 m^2 with 10 kN and more, so the T12 is pulled through the lumbar spine
-// before the arm foam has bottomed out on the ribs (as in the EBS 00/150/100, docs/dotsid.md
-// 13.3). Measured in the first version of this test: ribs at 13.3 ms, T12 at 12.8 ms.
+// pull and the bench) and exceeds 10 g after; and, the thorax struck first, the ribs rise (10 g)
+// before the T12 and the pelvis, as in the LGI 50/00/00 (the order for thorax-leading
+// impacts). The first version of this test found the spine loaded from the pelvis first (ribs at
+// 13.3 ms, T12 12.8 ms) and asserted that: the FE penalty was then made for the 10 us multibody
+// step and was the softest link once the arm foam bottomed out (docs/dotsid.md 10.3). With the
+// dummy's FE_MAX_STEP of 5 us the ribs rise at 6.1 ms, the pelvis at 9.3 ms, the T12 at 12.0 ms.
 void events_in_their_order(const SledRun& r, const std::string& test, const std::map<std::string, std::size_t>& on) {
     ASSERT_EQ(on.size(), 2u);
     const std::vector<double> t = r.file->time();
@@ -317,10 +315,10 @@ void events_in_their_order(const SledRun& r, const std::string& test, const std:
     ASSERT_LT(spine, t.size());
     ASSERT_LT(pelvis, t.size());
     std::printf("rises (10 g): pelvis %.2f ms, T12 %.2f ms, ribs %.2f ms\n", t[pelvis] * 1e3, t[spine] * 1e3, t[rib] * 1e3);
-    occ_test::record(test, "pelvis rise minus T12 rise (10 g; pelvis first: below -1 ms), s", t[pelvis] - t[spine], -1e-3, "s");
-    occ_test::record(test, "pelvis rise minus rib rise (10 g; pelvis first: below 0), s", t[pelvis] - t[rib], 0, "s");
-    EXPECT_LT(t[pelvis] + 1e-3, t[spine]);
-    EXPECT_LT(t[pelvis], t[rib]);
+    occ_test::record(test, "rib rise minus T12 rise (10 g; ribs first: below 0), s", t[rib] - t[spine], 0, "s");
+    occ_test::record(test, "rib rise minus pelvis rise (10 g; ribs first: below 0), s", t[rib] - t[pelvis], 0, "s");
+    EXPECT_LT(t[rib], t[spine]);
+    EXPECT_LT(t[rib], t[pelvis]);
     const std::size_t plate = on.at("PelvisBlock_load");
     const std::vector<double> ap = r.file->component("Pelvis_acc", "Y");
     double before = 0, after = 0;
