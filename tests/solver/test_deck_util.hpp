@@ -60,14 +60,20 @@ inline double trapezoid(const std::vector<double>& t, const std::vector<double>&
     return s;
 }
 
-// The first sample from which |x| stays above `level` for `hold` samples (1e9: never).
-inline double onset(const std::vector<double>& t, const std::vector<double>& x, double level, int hold = 3) {
+// The first sample from which |x| stays above `level` for `hold` samples (x.size() when never).
+inline std::size_t onset_index(const std::vector<double>& x, double level, int hold = 3) {
     for (std::size_t i = 0; i + static_cast<std::size_t>(hold) <= x.size(); ++i) {
         bool above = true;
         for (int k = 0; k < hold; ++k) above = above && std::abs(x[i + static_cast<std::size_t>(k)]) > level;
-        if (above) return t[i];
+        if (above) return i;
     }
-    return 1e9;
+    return x.size();
+}
+
+// Its time (1e9: never).
+inline double onset(const std::vector<double>& t, const std::vector<double>& x, double level, int hold = 3) {
+    const std::size_t i = onset_index(x, level, hold);
+    return i < x.size() ? t[i] : 1e9;
 }
 
 // A FUNCTION.XY as deck text; rows "x y\n x y\n".

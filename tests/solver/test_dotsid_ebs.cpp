@@ -22,6 +22,7 @@
 #include "analysis/filters.hpp"
 #include "output/h5_reader.hpp"
 #include "solver/deck_run_file.hpp"
+#include "solver/test_deck_util.hpp"
 #include "output/h5_writer.hpp"
 #include "parser/index.hpp"
 #include "parser/reader.hpp"
@@ -90,15 +91,7 @@ std::vector<std::string> plate_contacts(const output::RunFile& f) {
     return names;
 }
 
-// The first sample from which |x| stays above `level` for `hold` samples (the size when never).
-std::size_t onset(const std::vector<double>& x, double level, int hold = 3) {
-    for (std::size_t i = 0; i + static_cast<std::size_t>(hold) <= x.size(); ++i) {
-        bool above = true;
-        for (int k = 0; k < hold; ++k) above = above && std::abs(x[i + static_cast<std::size_t>(k)]) > level;
-        if (above) return i;
-    }
-    return x.size();
-}
+using occ::solver::testing::onset_index;
 
 // Momentum: the impactor (one rigid body on a frictionless rail, no gravity along it) loses
 // exactly the impulse of its plates' contacts (OUTPUT_CONTACT: the force on the dummy's nodes;
@@ -204,7 +197,7 @@ void contacts_start_when_the_geometry_closes(const EbsRun& r, const std::string&
         ASSERT_GT(gap, 0.0) << r.label << " " << s.load << " starts penetrating";
         // the first sample with a load: a contact's force is exactly zero before it touches, and
         // the first struck nodes bounce ahead of a plate (the penalty's restitution) for a few cycles
-        const std::size_t i = onset(r.file->component(s.load, "RES"), 1.0, 1);
+        const std::size_t i = onset_index(r.file->component(s.load, "RES"), 1.0, 1);
         ASSERT_LT(i, t.size()) << r.label << ": " << s.load << " never starts (gap " << gap << " m)";
         ASSERT_GT(i, 0u) << r.label << ": " << s.load;
         const std::vector<double> y = r.file->component(s.body_pos, "Y");

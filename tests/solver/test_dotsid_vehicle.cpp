@@ -23,6 +23,7 @@
 #include "analysis/filters.hpp"
 #include "output/h5_reader.hpp"
 #include "solver/deck_run_file.hpp"
+#include "solver/test_deck_util.hpp"
 #include "output/h5_writer.hpp"
 #include "parser/index.hpp"
 #include "parser/reader.hpp"
@@ -104,15 +105,7 @@ double dummy_impulse(const VehicleRun& r) {
     return p;
 }
 
-// The first sample from which |x| stays above `level` for `hold` samples (the size when never).
-std::size_t onset(const std::vector<double>& x, double level, int hold = 3) {
-    for (std::size_t i = 0; i + static_cast<std::size_t>(hold) <= x.size(); ++i) {
-        bool above = true;
-        for (int k = 0; k < hold; ++k) above = above && std::abs(x[i + static_cast<std::size_t>(k)]) > level;
-        if (above) return i;
-    }
-    return x.size();
-}
+using occ::solver::testing::onset_index;
 
 // The extreme y of a part's nodes at the start (the struck side is +y).
 double part_y(const solver::Model& m, const std::string& part, bool outer) {
@@ -184,7 +177,7 @@ std::vector<double> door_strikes(const VehicleRun& r, const std::string& test, c
         for (std::size_t i = 1; i < t.size(); ++i) travel[i] = travel[i - 1] - 0.5 * (t[i] - t[i - 1]) * (v[i] + v[i - 1]);
         const double gap = part_y(r.model, s.door_part, false) - part_y(r.model, s.dummy_part, true);
         EXPECT_GT(gap, 0.05) << r.label << " " << s.load;
-        const std::size_t i = onset(r.file->component(s.load, "RES"), 1.0);
+        const std::size_t i = onset_index(r.file->component(s.load, "RES"), 1.0);
         EXPECT_LT(i, t.size()) << r.label << ": " << s.load << " never starts (gap " << gap << " m)";
         if (i == 0 || i >= t.size()) {
             times.push_back(1e9);
