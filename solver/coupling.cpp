@@ -20,6 +20,35 @@ Vec3 node_target(const Model& model, const mb::MbState& mb, int body, const Vec3
     return mb.body_pos[b] + mb.body_rot[b] * local;
 }
 
+// CONTROL_FE_MODEL INITIAL_MOTION=BODY: the free nodes (and free rigid elements) of each FE
+// model start with the rigid motion of the body that carries it, v + omega x r, so that a part
+// on a moving sled starts moving with it and is not struck by its own supports. The supported
+// nodes get their velocities from the bodies at every step (set_support_motion).
+void start_with_carrying_bodies(const Model& model, const mb::MbState& mb, fe::FeState& fe) {
+    const fe::FeModel& F = model.fe;
+    if (F.models.empty()) return;
+    auto carrier = [&](int fe_model) { return F.models[static_cast<std::size_t>(fe_model)].initial_motion_body; };
+    auto velocity_at = [&](int body, const Vec3& x) {
+        const auto b = static_cast<std::size_t>(body);
+        return Vec3(mb.body_vel[b] + mb.body_omega[b].cross(x - mb.body_pos[b]));
+    };
+    for (std::size_t n = 0; n < F.node_ids.size(); ++n) {
+        const int body = carrier(F.node_model[n]);
+        if (body < 0 || fe.prescribed[n] || (!F.node_rigid.empty() && F.node_rigid[n] >= 0)) continue;
+        const Vec3 v = velocity_at(body, Vec3(fe.x[3 * n], fe.x[3 * n + 1], fe.x[3 * n + 2]));
+        for (int k = 0; k < 3; ++k) fe.v[3 * n + k] = v[k];
+        if (!fe.omega.empty())
+            for (int k = 0; k < 3; ++k) fe.omega[3 * n + k] = mb.body_omega[static_cast<std::size_t>(body)][k];
+    }
+    for (std::size_t r = 0; r < F.rigid_elements.size(); ++r) {
+        const fe::RigidElement& re = F.rigid_elements[r];
+        const int body = carrier(re.fe_model);
+        if (!re.free || body < 0) continue;
+        fe::set_rigid_velocity(F, fe, static_cast<int>(r), velocity_at(body, fe.rigid_c[r]),
+                               mb.body_omega[static_cast<std::size_t>(body)]);
+    }
+}
+
 void system_gravity(const Model& model, double t, Coupling& c) {
     for (std::size_t m = 0; m < model.fe.models.size(); ++m) {
         c.system_gravity[m].setZero();
@@ -229,6 +258,7 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
     }
     if (!std::isfinite(c.fe_step)) c.fe_step = 0;   // nothing deformable (only rigid / NULL parts)
     if (contacts) set_penalty_steps(model, c, h, *contacts);
+    start_with_carrying_bodies(model, mb, fe);
 }
 
 long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, contact::ContactState* contacts) {
@@ -283,6 +313,7 @@ long settle(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling
     fe.prescribed = prescribed;
     fe.mass_damping.clear();
     at_rest();
+    start_with_carrying_bodies(model, mb, fe);   // settled at rest, then the run's start
     fe.work_external = fe.work_prescribed = 0;
     // The settled internal energy stays: it is stored in the model at TIME_START (the
     // recorder's balance starts from the state it finds).

@@ -55,7 +55,8 @@ struct Coupling {
 
 // Sizes the coupling, places the supported nodes on their bodies (init state) and chooses
 // the FE cycles per multibody step of length h from the stable step (NR_OF_CYCLES when the
-// deck gives one and it is stable).
+// deck gives one and it is stable). The free nodes start with the rigid motion of the body
+// that carries their model (CONTROL_FE_MODEL INITIAL_MOTION).
 // `contacts` (or null): the run's contact state, whose MB_FE contacts also bound the FE steps.
 void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, Coupling& c, double h,
                    contact::ContactState* contacts = nullptr);
@@ -63,7 +64,8 @@ void init_coupling(const Model& model, const mb::MbState& mb, fe::FeState& fe, C
 // The pre-stressed start (INITIAL.FE_MODEL): the FE models with a settling time cycle
 // before TIME_START with their supports held where the bodies start (the others frozen),
 // the system accelerations of TIME_START and mass-proportional damping; then velocities are
-// zeroed and the work counters reset, the deformation and stress kept. Returns the cycles
+// zeroed (the free nodes then start with their carrying bodies, as after init_coupling) and
+// the work counters reset, the deformation and stress kept. Returns the cycles
 // run. After init_coupling, before the first step.
 // `contacts` (or null): the run's contact state. Its FE contacts act during the settling (a
 // flesh settles onto its seat, a foam against its neighbour) against the bodies where they

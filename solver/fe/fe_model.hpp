@@ -108,6 +108,9 @@ struct FeModelInfo {                   // one FE_MODEL of the deck
     bool hourglass = true;             // CONTROL_FE_MODEL HOURGLASS
     double settle_time = 0;            // INITIAL.FE_MODEL: pre-stressed start (0: none)
     double settle_damping = 0;         // its mass-proportional damping alpha (1/s)
+    // The body whose rigid motion the free nodes start with (CRDSYS_OBJECT_1.MB BODY, else
+    // the one body all its supports are on; -1: at rest, or CONTROL_FE_MODEL INITIAL_MOTION=REST)
+    int initial_motion_body = -1;
     parser::SourceLoc loc;
 
     // The model's own step for a stable step dt_stable: x REDUCTION_FACTOR, at most MAX_STEP.

@@ -95,6 +95,7 @@ public:
                 for (const Record* r : ix_.children(*f, "SUPPORT")) support(*r, f);
         }
         rigid_element_bodies();
+        initial_motion_bodies();
         check_unsupported();
         move_mass_to_bodies();
         for (const Record* r : ix_.children(root, "OUTPUT_FE")) {
@@ -168,8 +169,14 @@ private:
             info.cycles = c->find("NR_OF_CYCLES") ? static_cast<int>(ix_.integer(*c, "NR_OF_CYCLES")) : 0;
             info.variable_step = ix_.str(*c, "TIME_STEP_MTH") == "VARIABLE";
         }
-        if (const Record* c = ix_.child(f, "CONTROL_FE_MODEL")) info.hourglass = ix_.str(*c, "HOURGLASS") == "ON";
+        bool at_rest = false;
+        if (const Record* c = ix_.child(f, "CONTROL_FE_MODEL")) {
+            info.hourglass = ix_.str(*c, "HOURGLASS") == "ON";
+            at_rest = ix_.str(*c, "INITIAL_MOTION") == "REST";
+        }
         const int mi = static_cast<int>(fe_.models.size());
+        starts_at_rest_.push_back(at_rest);
+        placed_on_.push_back(-1);
         fe_model_index_[&f] = mi;
         fe_.models.push_back(info);
         ModelNames& names = names_[mi];
@@ -189,14 +196,16 @@ private:
         if (coords.empty()) ix_.fail(f, "", "has no nodes: add a <TABLE TYPE=\"COORDINATE.CARTESIAN\"> with | ID X Y Z | rows");
         const int first_node = fe_.node_count();
         for (const Record* t : coords) nodes(*t, mi, names);
-        if (const Record* c = ix_.child(f, "CRDSYS_OBJECT_1.MB")) place(*c, first_node);
+        if (const Record* c = ix_.child(f, "CRDSYS_OBJECT_1.MB")) placed_on_[static_cast<size_t>(mi)] = place(*c, first_node);
         for (const Record* t : elements) element_table(*t, mi, names);
         for (const Record* g : ix_.children(f, "GROUP_FE")) group(*g, mi, names);
     }
 
     // The FE model's coordinates are given in the frame `c` (on its body where the body starts):
     // a mesh written in its body's frame follows the positioned dummy (POS_*, INITIAL.JOINT_POS).
-    void place(const Record& c, int first_node) {
+    // Returns the body (-1: the reference space).
+    int place(const Record& c, int first_node) {
+        int body = -1;
         const Frame local = maps_.frame_of(c);
         Vec3 origin = local.origin;
         Mat3 rot = local.rot;
@@ -205,7 +214,8 @@ private:
                 initial_pose_ = std::make_unique<mb::MbState>();
                 mb::init(m_, *initial_pose_);
             }
-            const auto bi = static_cast<size_t>(maps_.bodies.at(b));
+            body = maps_.bodies.at(b);
+            const auto bi = static_cast<size_t>(body);
             const Mat3& R = initial_pose_->body_rot[bi];
             origin = initial_pose_->body_pos[bi] + R * origin;
             rot = R * rot;
@@ -214,6 +224,22 @@ private:
             double* x = fe_.x0.data() + 3 * static_cast<size_t>(n);
             const Vec3 g = origin + rot * Vec3(x[0], x[1], x[2]);
             x[0] = g[0], x[1] = g[1], x[2] = g[2];
+        }
+        return body;
+    }
+
+    // CONTROL_FE_MODEL INITIAL_MOTION=BODY: the body that carries each model, whose rigid
+    // motion its free nodes start with (the body it is placed on, else its supports' one body).
+    void initial_motion_bodies() {
+        std::vector<std::vector<int>> support_bodies(fe_.models.size());
+        for (const fe::Support& s : fe_.supports) {
+            auto& b = support_bodies[static_cast<size_t>(fe_.node_model[static_cast<size_t>(s.nodes.front())])];
+            if (std::find(b.begin(), b.end(), s.body) == b.end()) b.push_back(s.body);
+        }
+        for (size_t mi = 0; mi < fe_.models.size(); ++mi) {
+            int body = placed_on_[mi];
+            if (body < 0 && support_bodies[mi].size() == 1) body = support_bodies[mi].front();
+            fe_.models[mi].initial_motion_body = starts_at_rest_[mi] ? -1 : body;
         }
     }
 
@@ -910,6 +936,8 @@ private:
     std::unordered_map<const Record*, std::vector<std::pair<int, int>>> group_elements_;
     std::unordered_map<int, int> support_of_;
     std::unique_ptr<mb::MbState> initial_pose_;   // the bodies where they start (placing FE models)
+    std::vector<int> placed_on_;                 // per FE model: the body of its CRDSYS_OBJECT_1.MB (-1 none)
+    std::vector<bool> starts_at_rest_;           // per FE model: CONTROL_FE_MODEL INITIAL_MOTION=REST
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "solver/fe/fe.hpp"
 #include "solver/fe/mesh_quality.hpp"
+#include "solver/mb/multibody.hpp"
 
 namespace occ::solver {
 
@@ -124,6 +125,23 @@ void fe_summary(const Model& m, std::ostringstream& o) {
           << (own < info.reduction_factor * model_dt[mi] ? ", MAX_STEP " + f("%g", info.max_step) + " s" : std::string())
           << "; multibody step " << f("%g", m.control.time_step) << " s -> " << cycles << " FE cycles per step"
           << (info.cycles > 0 ? " (NR_OF_CYCLES " + std::to_string(info.cycles) + ")" : std::string()) << "\n";
+    }
+    // CONTROL_FE_MODEL INITIAL_MOTION: the models whose free nodes start moving with a body.
+    std::vector<long> free_nodes(F.models.size(), 0);
+    for (std::size_t n = 0; n < F.node_ids.size(); ++n)
+        if (n >= F.node_supported.size() || !F.node_supported[n]) ++free_nodes[static_cast<std::size_t>(F.node_model[n])];
+    mb::MbState start;
+    bool started = false;
+    for (std::size_t mi = 0; mi < F.models.size(); ++mi) {
+        const int b = F.models[mi].initial_motion_body;
+        if (b < 0 || free_nodes[mi] == 0) continue;
+        if (!started) mb::init(m, start), started = true;
+        const Vec3& v = start.body_vel[static_cast<std::size_t>(b)];
+        const Vec3& w = start.body_omega[static_cast<std::size_t>(b)];
+        if (v.norm() == 0 && w.norm() == 0) continue;
+        o << "  FE model " << leaf(F.models[mi].name) << ": its " << free_nodes[mi] << " free nodes start with body "
+          << leaf(m.bodies[static_cast<std::size_t>(b)].name) << " (" << f("%.4g", v.norm()) << " m/s, "
+          << f("%.4g", w.norm()) << " rad/s; CONTROL_FE_MODEL INITIAL_MOTION)\n";
     }
 
     if (std::isfinite(dt_min)) {

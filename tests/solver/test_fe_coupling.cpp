@@ -40,7 +40,9 @@ struct Bar {
 };
 
 // A deck: body "Base" on a FREE joint (initial velocity v0 along x), an ISOLIN bar of
-// one-point hexahedra along x whose x = 0 face is supported on it. `extra_body` goes into
+// one-point hexahedra along x whose x = 0 face is supported on it. The bar's free nodes start
+// at rest (CONTROL_FE_MODEL INITIAL_MOTION=REST): the base sets it moving through the
+// support, the load these tests need the coupling to carry. `extra_body` goes into
 // BODY.RIGID (COMPENSATE ...), `fe_control` into FE_MODEL.
 std::string bar_deck(const Bar& b, double v0, double h, double t_end, const std::string& extra_body = "",
                      const std::string& fe_control = "", double base_mass = 2.0, const std::string& support_nodes = "",
@@ -56,7 +58,8 @@ std::string bar_deck(const Bar& b, double v0, double h, double t_end, const std:
       << "\" CENTRE_OF_GRAVITY=\"0 0 0\" INERTIA=\"" << base_inertia << " 0 0 0\" " << extra_body << "/>\n"
       << "    <JOINT.FREE ID=\"1\" NAME=\"Base_jnt\"><CRDSYS_OBJECT_2.MB BODY=\"Base\"/></JOINT.FREE>\n"
       << "    <INITIAL.JOINT_VEL JOINT=\"Base_jnt\" V1=\"" << v0 << "\" V3=\"" << 0.3 * v0 << "\"/>\n"
-      << "    <FE_MODEL ID=\"1\" NAME=\"Bar\">\n" << fe_control;
+      << "    <FE_MODEL ID=\"1\" NAME=\"Bar\">\n"
+      << "      <CONTROL_FE_MODEL INITIAL_MOTION=\"REST\"/>\n" << fe_control;
     o << occ_test::box_tables(mesh);
     o << "      <MATERIAL.ISOLIN ID=\"1\" NAME=\"Rubber\" DENSITY=\"" << b.density << "\" E=\"" << b.E << "\" NU=\"" << b.nu
       << "\"/>\n"
@@ -280,6 +283,74 @@ TEST(FeCoupling, HybridModelConservesMomentum) {
     EXPECT_LT(rel, 1e-9);
     // The bar really loaded the body: without a support force the test proves nothing.
     EXPECT_GT(lag_bound, 1e-3 * M * v0);
+}
+
+// CONTROL_FE_MODEL INITIAL_MOTION=BODY (the default): the free nodes start with the rigid
+// motion of the body that carries their model (here the one body the bar is supported on),
+// after the pre-stressed start too. The base translates and spins (v0 along x, 0.3 v0 along
+// z, 10 rad/s about z, so that omega x r is 3 m/s at the tip, three times v0): every free
+// node starts at v + omega x r to round-off, and the bar then stores only what the spin's
+// centripetal load does. Statically U = A rho^2 omega^4 L^5 / (15 E) (the bar from the spin
+// axis, sigma(x) = rho omega^2 (L^2 - x^2) / 2), 2.0e-3 J: an upper bound, since base and
+// bar turn about their common centre of gravity, 41 mm out along the bar; suddenly applied
+// (the bar starts unstressed) at most 4 U over the axial mode's period; bound 5 U.
+// Started at rest (REST) the same bar is struck by its support at up to 3.2 m/s: a sizeable
+// share of its kinetic energy goes into strain, the contrast that shows the test can fail.
+TEST(FeCoupling, FreeNodesStartWithTheBodyThatCarriesThem) {
+    const Bar b;
+    // t_end: one period of the bar's axial mode, 4 L / sqrt(E / rho) = 27 ms
+    const double v0 = 1.0, w = 10, h = 1e-5, t_end = 0.03;
+    auto spun = [&](const std::string& motion, bool settle) {
+        std::string text = bar_deck(b, v0, h, t_end);
+        const std::string rest = "INITIAL_MOTION=\"REST\"";
+        text.replace(text.find(rest), rest.size(), "INITIAL_MOTION=\"" + motion + "\"");
+        const std::size_t at = text.find("V3=\"");
+        const std::size_t end = text.find('"', at + 4);
+        text.insert(end + 1, " V6=\"" + std::to_string(w) + "\"");
+        if (settle)
+            text.insert(text.find("  </SYSTEM.MODEL>"), "    <INITIAL.FE_MODEL FE_MODEL=\"Bar\" SETTLE_TIME=\"1e-3\"/>\n");
+        return text;
+    };
+    for (const bool settle : {false, true}) {
+        SCOPED_TRACE(settle ? "after a pre-stressed start" : "no pre-stressed start");
+        TempDeck d(spun("BODY", settle), settle ? "settled.xml" : "plain.xml");
+        HybridRun r(d.path);
+        if (settle) {
+            ASSERT_GT(occ::solver::settle(r.model, r.mb, r.fe, r.c), 0);
+        }
+        ASSERT_GT(r.mb.body_omega[0].norm(), 0.9 * w);
+        double worst = 0;
+        int free_nodes = 0;
+        for (std::size_t n = 0; n < r.model.fe.node_ids.size(); ++n) {
+            if (r.fe.prescribed[n]) continue;
+            ++free_nodes;
+            const Vec3 x(r.fe.x[3 * n], r.fe.x[3 * n + 1], r.fe.x[3 * n + 2]);
+            const Vec3 rigid = r.mb.body_vel[0] + r.mb.body_omega[0].cross(x - r.mb.body_pos[0]);
+            worst = std::max(worst, (Vec3(r.fe.v[3 * n], r.fe.v[3 * n + 1], r.fe.v[3 * n + 2]) - rigid).norm());
+        }
+        EXPECT_GT(free_nodes, 0);
+        EXPECT_LT(worst, 1e-12 * v0);
+    }
+    // The strain energy the run stores, BODY against REST.
+    auto strain_energy = [&](const std::string& motion) {
+        TempDeck d(spun(motion, false), motion + ".xml");
+        HybridRun r(d.path);
+        double most = 0;
+        for (int i = 0; i < static_cast<int>(std::lround(t_end / h)); ++i) {
+            r.step();
+            most = std::max(most, fe::energies(r.model.fe, r.fe).internal);
+        }
+        return most;
+    };
+    const double A = b.ly * b.lz, L = b.lx;
+    const double centripetal = A * b.density * b.density * std::pow(w, 4) * std::pow(L, 5) / (15 * b.E);
+    const double kinetic = 0.5 * bar_mass(b) * ((1 + 0.09) * v0 * v0 + w * w * L * L / 3);
+    const double carried = strain_energy("BODY"), struck = strain_energy("REST");
+    occ_test::record(occ_test::current_test(), "bar strain energy started with its body / the centripetal bound 5 U",
+                     carried / (5 * centripetal), 1, "ratio");
+    EXPECT_LT(carried, 5 * centripetal);
+    EXPECT_GT(struck, 0.05 * kinetic);   // the contrast: started at rest, the support strikes it
+    EXPECT_GT(struck, 10 * carried);
 }
 
 // The same deck through occusim's run loop: energy balance (kinetic + internal + hourglass
