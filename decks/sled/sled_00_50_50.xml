@@ -11,26 +11,21 @@
   - The barrier is built here, not the source's (Rekveldt [78], validated against NISSAN's
     foam-block tests, neither available): sled_barrier.xml says what each choice is. Its faces
     are walls wider than what they strike (300 mm front to back), not the LGI's 150 mm plates.
-  - The sled reaches its 10.2 m/s in a 5 ms run-up (a force pulse), free and 2 mm from the arm
-    foam from then on: the solver starts the blocks' free FE nodes at rest, and a sled given its
-    speed at t = 0 would crush its own foam from behind. Times in the outputs run from the start
-    of the run-up; the impact begins at 5 ms.
+  - The sled starts at its 10.2 m/s, 2 mm from the arm foam, its blocks' foam moving with it.
   - The thorax block strikes first in spite of the stagger: the arm foam stands 85 mm proud of the
     pelvis skin (0.266 against 0.181), more than the pelvis block's 50 mm lead; the pelvis block
     arrives after 37 mm of travel (3.6 ms).
-  - The abdomen block strikes nothing: the dummy has no abdominal insert, no jacket and no
-    lumbar geometry yet (docs/dotsid.md 9.5); at its height (0.20 to 0.28) the side is empty
-    between the iliac crest (0.186) and the arm foam (0.299). Its contacts with the pelvis skin
-    and the arm foam are there for what moves into its path.
+  - The abdomen block strikes the abdominal insert's side (its skin 50 mm inside the arm foam's
+    face: 48 mm of travel, 4.7 ms), between the iliac crest (0.186) and the arm foam (0.299);
+    its contacts with the pelvis skin and the arm foam are there for what moves into its path.
   - No jacket: the thorax block strikes the arm foam directly (as the LGI and EBS decks).
   - The rest as the LGI decks: left side only, the legs hanging on their hips (no thigh flesh:
     the pelvis block meets only the pelvis skin), a frictionless rail.
-  - 60 ms: the run-up's 5, then 55 ms of impact; the pelvis is at the sled's speed 20 ms after
-    the run-up, the T12 28 ms after.
+  - 55 ms of impact; the pelvis is at the sled's speed after about 20 ms, the T12 after 28 ms.
 -->
 <MADYMO RELEASE="R2021">
   <RUNID>Hybrid DoTSID, sled with deformable barrier 00/50/50, 32767 kg at 10.2 m/s (thesis test 16)</RUNID>
-  <CONTROL_ANALYSIS.TIME TIME_START="0" TIME_END="0.06" TIME_STEP="1e-5" INT_MTH="EULER"/>
+  <CONTROL_ANALYSIS.TIME TIME_START="0" TIME_END="0.055" TIME_STEP="1e-5" INT_MTH="EULER"/>
   <CONTROL_OUTPUT TIME_STEP="1e-4" TIME_STEP_ANI="1e-3"/>
 
   <DEFINE VAR_NAME="SLED_XX" VALUE="0"/>
@@ -64,8 +59,10 @@
                  SLAVE_SURFACE="/DoTSID/RibPads_fem/RibPads_grp" FRIC_COEF="#BARRIER_FRIC"/>
   <CONTACT.FE_FE NAME="PelvisBlock_cnt" MASTER_SURFACE="/Sled/PelvisBlock_fem/Foam_grp"
                  SLAVE_SURFACE="/DoTSID/Pelvis_fem/PelvisSkin_grp" FRIC_COEF="#BARRIER_FRIC"/>
-  <!-- the abdomen block: nothing at its height (no abdominal insert yet); it meets the pelvis or
-       the arm foam only if either moves into its path -->
+  <!-- the abdomen block: the abdominal insert's skin at its height; it meets the pelvis or the arm
+       foam only if either moves into its path -->
+  <CONTACT.FE_FE NAME="AbdomenBlock_cnt" MASTER_SURFACE="/Sled/AbdomenBlock_fem/Foam_grp"
+                 SLAVE_SURFACE="/DoTSID/Abdomen_fem/AbdomenSkin_grp" FRIC_COEF="#BARRIER_FRIC"/>
   <CONTACT.FE_FE NAME="AbdomenBlock_pelvis_cnt" MASTER_SURFACE="/Sled/AbdomenBlock_fem/Foam_grp"
                  SLAVE_SURFACE="/DoTSID/Pelvis_fem/PelvisSkin_grp" FRIC_COEF="#BARRIER_FRIC"/>
   <CONTACT.FE_FE NAME="AbdomenBlock_arm_cnt" MASTER_SURFACE="/Sled/AbdomenBlock_fem/Foam_grp"
@@ -75,6 +72,7 @@
   <OUTPUT_CONTACT NAME="ThoraxBlock_load" CONTACT="ThoraxBlock_cnt" FILTER="CFC180"/>
   <OUTPUT_CONTACT NAME="ThoraxBlock_rib_load" CONTACT="ThoraxBlock_rib_cnt" FILTER="CFC180"/>
   <OUTPUT_CONTACT NAME="PelvisBlock_load" CONTACT="PelvisBlock_cnt" FILTER="CFC180"/>
+  <OUTPUT_CONTACT NAME="AbdomenBlock_load" CONTACT="AbdomenBlock_cnt" FILTER="CFC180"/>
   <OUTPUT_CONTACT NAME="AbdomenBlock_pelvis_load" CONTACT="AbdomenBlock_pelvis_cnt" FILTER="CFC180"/>
   <OUTPUT_CONTACT NAME="AbdomenBlock_arm_load" CONTACT="AbdomenBlock_arm_cnt" FILTER="CFC180"/>
   <OUTPUT_CONTACT NAME="Bench_contact" CONTACT="Bench_cnt"/>
@@ -85,6 +83,7 @@
   <!-- the struck faces where each block's centre meets them, as points of their bodies (their
        travel until the foam or skin under the block deforms), as in decks/ebs/ebs_common.xml -->
   <OUTPUT_BODY NAME="PelvisSide_pos" SIGNAL_TYPE="LIN_POS"><CRDSYS_OBJECT_1.MB BODY="/DoTSID/Pelvis_bod" POS="-0.022 0.181 0.014"/></OUTPUT_BODY>
+  <OUTPUT_BODY NAME="AbdomenSide_pos" SIGNAL_TYPE="LIN_POS"><CRDSYS_OBJECT_1.MB BODY="/DoTSID/Pelvis_bod" POS="-0.020 0.170 0.152"/></OUTPUT_BODY>
   <OUTPUT_BODY NAME="ArmFoamFace_pos" SIGNAL_TYPE="LIN_POS"><CRDSYS_OBJECT_1.MB BODY="/DoTSID/Thorax_bod" POS="0.020 0.266 0.134"/></OUTPUT_BODY>
   <!-- the blocks' energies (internal: their crush) -->
   <OUTPUT_FE NAME="ThoraxBlock_energy" FE_MODEL="/Sled/ThoraxBlock_fem"/>

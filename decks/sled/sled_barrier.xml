@@ -11,17 +11,12 @@
   urethane and polypropylene, 00/50/50) and documented choices (docs/dotsid.md section 15):
   - The sled: one rigid body on a translational joint to the reference space along -y, free
     (it slows as it pushes; at 32767 kg by about 0.02 m/s), no rail friction, no gravity (the
-    rail carries it: LOAD.SYSTEM_ACC acts on /DoTSID only). Its speed is reached in a run-up,
-    not given as an initial joint velocity: the solver starts an FE model's free nodes at rest
-    (there is no initial nodal velocity), and a sled starting at 10.2 m/s rams its plates into
-    its own resting foam (the first version of this deck: the blocks' free nodes caught up after
-    a crush wave through them, 0.8 ms in the urethane, which crushed the blocks from behind
-    before the test began). So the sled starts at rest, SLED_RUNUP further away, and a force
-    (LOAD.POINT, external work) brings the whole impactor to SLED_SPEED with a triangular
-    acceleration pulse over SLED_RAMP = 5 ms (peak 416 g: the blocks' inertia loads them with
-    24 kPa at most, inside their elastic range, and the pulse, 1.6 periods of the urethane block's
-    fundamental, leaves them ringing by a quarter of that, 4 kPa); from SLED_RAMP on it is free, 2 mm
-    (SLED_GAP) from the dummy.
+    rail carries it: LOAD.SYSTEM_ACC acts on /DoTSID only), starting at SLED_SPEED
+    (INITIAL.JOINT_VEL) SLED_GAP from the dummy. Its plates ride on it, and the blocks' free
+    foam nodes start with their plates (an FE model's free nodes start with the body that
+    carries it: CONTROL_FE_MODEL INITIAL_MOTION). The first version of this deck, before the
+    solver did that, reached the speed in a 5 ms run-up: a sled given its speed at t = 0 rammed
+    its plates into its own resting foam.
   - Three backing plates: rigid bodies (300 mm x face height x 10 mm aluminium) on bracket
     joints to the sled, so each bracket's constraint load is that block's load cell
     (OUTPUT_JOINT_CONSTRAINT, as the LGI's plates).
@@ -45,13 +40,12 @@
     narrower than the hips, so the barrier passes beside it).
   - Placement: the sled so that the first block to reach the dummy starts SLED_GAP from what it
     strikes: the arm foam's outer face for the thorax block, the pelvis skin's for the pelvis
-    block (SLED_ABD_Y for the abdomen block: 0, nothing modelled at its height).
+    block, the abdominal insert's skin for the abdomen block (SLED_ABD_Y).
 
   A deck defines these first (REDEFINE="IGNORE" keeps the deck's values):
     SLED_XX / SLED_YY / SLED_ZZ   thorax / abdomen / pelvis block ahead, m
     SLED_SPEED, SLED_MASS         initial speed (m/s), total impactor mass (kg)
-    SLED_GAP                      the first block's gap when the run-up ends, m
-    SLED_RAMP                     the run-up's duration, s
+    SLED_GAP                      the first block's gap at the start, m
 -->
 <MADYMO_INCLUDE RELEASE="R2021">
   <GROUP_DEFINE NAME="Sled">
@@ -62,11 +56,9 @@
     <DEFINE VAR_NAME="SLED_MASS" VALUE="32767" REDEFINE="IGNORE" DESCRIPTION="impactor mass: sled, plates and foam, kg (thesis table 4.1)"/>
     <DEFINE VAR_NAME="SLED_GAP" VALUE="0.002" REDEFINE="IGNORE" DESCRIPTION="first block's struck face to the surface it strikes, m"/>
     <DEFINE VAR_NAME="SLED_THORAX_Y" VALUE="0.266" DESCRIPTION="outer face of the arm foam, m (docs/dotsid.md 9.1)"/>
-    <DEFINE VAR_NAME="SLED_ABD_Y" VALUE="0" DESCRIPTION="outer dummy surface at the abdomen block's height, m: 0, nothing modelled there"/>
+    <DEFINE VAR_NAME="SLED_ABD_Y" VALUE="0.170" DESCRIPTION="outer face of the abdominal insert's skin, m (mid-surface 0.1695 + half its 0.87 mm; docs/dotsid.md 9.1)"/>
     <DEFINE VAR_NAME="SLED_PELVIS_Y" VALUE="0.181" DESCRIPTION="outer face of the pelvis skin, m (mid-surface 0.180 + half its 2 mm)"/>
-    <DEFINE VAR_NAME="SLED_RAMP" VALUE="0.005" REDEFINE="IGNORE" DESCRIPTION="run-up: the time the force pulse takes to bring the sled to its speed, s"/>
-    <DEFINE VAR_NAME="SLED_RUNUP" VALUE="#SLED_SPEED*#SLED_RAMP/2" DESCRIPTION="run-up distance under the symmetric triangular pulse, m"/>
-    <DEFINE VAR_NAME="SLED_Y" VALUE="max(max(#SLED_THORAX_Y + #SLED_XX, #SLED_ABD_Y + #SLED_YY), #SLED_PELVIS_Y + #SLED_ZZ) + #SLED_GAP + #SLED_RUNUP"
+    <DEFINE VAR_NAME="SLED_Y" VALUE="max(max(#SLED_THORAX_Y + #SLED_XX, #SLED_ABD_Y + #SLED_YY), #SLED_PELVIS_Y + #SLED_ZZ) + #SLED_GAP"
             DESCRIPTION="the reference plane's y at the start (each block's struck face at SLED_Y minus its offset), m"/>
     <DEFINE VAR_NAME="SLED_X" VALUE="-0.022" DESCRIPTION="blocks' centre line, x in the seat frame, m (as the LGI's)"/>
     <DEFINE VAR_NAME="SLED_Z" VALUE="0.270" DESCRIPTION="the sled frame's height, m"/>
@@ -117,18 +109,6 @@
     ]]></TABLE>
   </FUNCTION.XY>
 
-  <!-- the run-up pulse: unit triangle over one unit of time, scaled to SLED_RAMP and to the peak
-       force 2 M v / T (along -y) -->
-  <FUNCTION.XY NAME="Runup_fun" X_SCALE="#SLED_RAMP" Y_SCALE="-2*#SLED_MASS*#SLED_SPEED/#SLED_RAMP">
-    <TABLE TYPE="XY_PAIR"><![CDATA[
-      | XI YI |
-       0     0
-       0.5   1
-       1     0
-       1e6   0
-    ]]></TABLE>
-  </FUNCTION.XY>
-
   <SYSTEM.MODEL ID="5" NAME="Sled" DESCRIPTION="sled-mounted deformable barrier">
     <!-- joint x along -y: the direction of travel -->
     <ORIENTATION.SUCCESSIVE_ROT NAME="Travel_ori" AXIS_1="Z" R1="-pi/2"/>
@@ -141,10 +121,7 @@
       <CRDSYS_OBJECT_1.MB POS="#SLED_X #SLED_Y #SLED_Z" ORIENT="Travel_ori"/>
       <CRDSYS_OBJECT_2.MB BODY="Sled_bod" ORIENT="Travel_ori"/>
     </JOINT.TRAN>
-    <!-- the run-up: a triangular force pulse along -y, impulse SLED_MASS x SLED_SPEED over SLED_RAMP -->
-    <LOAD.POINT NAME="Runup_load" FY_FUNC="Runup_fun">
-      <POINT_OBJECT_1.MB BODY="Sled_bod" POS="0 0.9 0"/>
-    </LOAD.POINT>
+    <INITIAL.JOINT_VEL JOINT="Sled_jnt" V1="#SLED_SPEED"/>
 
     <!-- the backing plates: frame at the centre of the plate's front face (the block's back),
          the plate 10 mm behind it; each on a bracket (its load cell) at its block's offset -->

@@ -28,10 +28,9 @@
     vertical, 2 m long) against a plane, with the door's local crush (skin and beam) as the
     contact's characteristic: 40 kN at 20 mm, 80 kN at 60 mm. The door then moves with the
     pole less that crush: its intrusion is the vehicle's crush at the pole.
-  - The pole's centre line meant at the head's centre of gravity (as FMVSS 201's pole test
-    aims it), 2 mm from the door. HEAD_CG_X = -0.10 is 43 mm behind it: the head's centre of
-    gravity starts at x = -0.057 (Head_pos at t = 0, -0.068, plus HEAD_CG), found after the runs
-    and goldens were made; left as it is until they are remade.
+  - The pole's centre line at the head's centre of gravity (as FMVSS 201's pole test aims it),
+    2 mm from the door: HEAD_CG_X = -0.057, the head's centre of gravity at the start (Head_pos
+    at t = 0, -0.068, plus HEAD_CG). The first version aimed at -0.10, 43 mm behind it.
   - No curtain airbag, no window glass: the head strikes the pole if it reaches it
     (the head's ellipsoid, Head_cnt), nothing else.
   - The vehicle does not yaw or roll; no tyre friction; the door is rigid (one intrusion).
@@ -47,7 +46,7 @@
   <DEFINE VAR_NAME="POLE_SPEED" VALUE="29/3.6" DESCRIPTION="29 km/h, m/s"/>
   <DEFINE VAR_NAME="POLE_R" VALUE="0.127" DESCRIPTION="254 mm diameter"/>
   <DEFINE VAR_NAME="POLE_GAP" VALUE="0.002" DESCRIPTION="pole to the door's outer face at the start, m"/>
-  <DEFINE VAR_NAME="HEAD_CG_X" VALUE="-0.10" DESCRIPTION="the pole's x in the seat frame, m: meant as the head's centre of gravity, which is at -0.057 (see the header)"/>
+  <DEFINE VAR_NAME="HEAD_CG_X" VALUE="-0.057" DESCRIPTION="the pole's x in the seat frame, m: the head's centre of gravity at the start (see the header)"/>
 
   <FUNCTION.XY NAME="Gravity_fun">
     <TABLE TYPE="XY_PAIR"><![CDATA[

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,42 @@ inline std::size_t onset_index(const std::vector<double>& x, double level, int h
 inline double onset(const std::vector<double>& t, const std::vector<double>& x, double level, int hold = 3) {
     const std::size_t i = onset_index(x, level, hold);
     return i < x.size() ? t[i] : 1e9;
+}
+
+// The extreme y of a part's nodes at the start (the load cases strike the dummy's left side,
+// +y), moved out by half a shell's or membrane's thickness: its contact face. outer: the
+// largest y (the dummy's side), else the smallest (an impactor's struck face). Throws when the
+// model has no such part.
+inline double face_y(const Model& m, const std::string& part, bool outer) {
+    double y = outer ? -1e9 : 1e9, half = 0;
+    bool found = false;
+    for (const auto& b : m.fe.blocks) {
+        const auto& p = m.fe.parts[static_cast<std::size_t>(b.part)];
+        if (p.name != part) continue;
+        found = true;
+        const bool sheet = b.formulation == fe::Formulation::Shell4 || b.formulation == fe::Formulation::Shell3 ||
+                           b.formulation == fe::Formulation::Membrane4 || b.formulation == fe::Formulation::Membrane3;
+        if (sheet) half = 0.5 * m.fe.properties[static_cast<std::size_t>(p.property)].thickness;
+        for (int n : b.nodes) {
+            const double yn = m.fe.x0[3 * static_cast<std::size_t>(n) + 1];
+            y = outer ? std::max(y, yn) : std::min(y, yn);
+        }
+    }
+    if (!found) throw std::runtime_error("face_y: no part " + part);
+    return outer ? y + half : y - half;
+}
+
+// A part's height range (z of its nodes) at the start. Throws when the model has no such part.
+inline std::pair<double, double> z_range(const Model& m, const std::string& part) {
+    double lo = 1e9, hi = -1e9;
+    for (const auto& b : m.fe.blocks)
+        if (m.fe.parts[static_cast<std::size_t>(b.part)].name == part)
+            for (int n : b.nodes) {
+                const double z = m.fe.x0[3 * static_cast<std::size_t>(n) + 2];
+                lo = std::min(lo, z), hi = std::max(hi, z);
+            }
+    if (lo > hi) throw std::runtime_error("z_range: no part " + part);
+    return {lo, hi};
 }
 
 // A FUNCTION.XY as deck text; rows "x y\n x y\n".

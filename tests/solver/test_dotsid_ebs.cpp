@@ -92,6 +92,8 @@ std::vector<std::string> plate_contacts(const output::RunFile& f) {
 }
 
 using occ::solver::testing::onset_index;
+using occ::solver::testing::face_y;
+using occ::solver::testing::z_range;
 
 // Momentum: the impactor (one rigid body on a frictionless rail, no gravity along it) loses
 // exactly the impulse of its plates' contacts (OUTPUT_CONTACT: the force on the dummy's nodes;
@@ -124,39 +126,6 @@ void runs_and_balances_its_energy(const EbsRun& r, const std::string& test) {
     occ_test::record(test, r.label + ": energy balance error / work on the dummy", worst / W, 5e-3, "relative");
     EXPECT_LT(worst, 5e-3 * E0) << r.label;
     EXPECT_LT(worst, 5e-3 * W) << r.label << ": work " << W << " J";
-}
-
-// The extreme y of a part's nodes (the struck side is +y), moved out by half a shell's or
-// membrane's thickness: its contact face.
-double face_y(const solver::Model& m, const std::string& part, bool outer) {
-    double y = outer ? -1e9 : 1e9, half = 0;
-    bool found = false;
-    for (const auto& b : m.fe.blocks) {
-        const auto& p = m.fe.parts[static_cast<std::size_t>(b.part)];
-        if (p.name != part) continue;
-        found = true;
-        const bool sheet = b.formulation == solver::fe::Formulation::Shell4 || b.formulation == solver::fe::Formulation::Shell3 ||
-                           b.formulation == solver::fe::Formulation::Membrane4 || b.formulation == solver::fe::Formulation::Membrane3;
-        if (sheet) half = 0.5 * m.fe.properties[static_cast<std::size_t>(p.property)].thickness;
-        for (int n : b.nodes) {
-            const double yn = m.fe.x0[3 * static_cast<std::size_t>(n) + 1];
-            y = outer ? std::max(y, yn) : std::min(y, yn);
-        }
-    }
-    EXPECT_TRUE(found) << "no part " << part;
-    return outer ? y + half : y - half;
-}
-
-// A part's height range (z above the seat) at the start.
-std::pair<double, double> z_range(const solver::Model& m, const std::string& part) {
-    double lo = 1e9, hi = -1e9;
-    for (const auto& b : m.fe.blocks)
-        if (m.fe.parts[static_cast<std::size_t>(b.part)].name == part)
-            for (int n : b.nodes) {
-                const double z = m.fe.x0[3 * static_cast<std::size_t>(n) + 2];
-                lo = std::min(lo, z), hi = std::max(hi, z);
-            }
-    return {lo, hi};
 }
 
 // A plate and what it strikes: its load output, its face, the struck part and the point of the

@@ -240,9 +240,9 @@ void insert_stays_in_its_cavity(const LgiRun& r, const std::string& t, double bo
             above = std::max(above, f.in_body(m, thorax, k, n).z() + half);
             // the column: each lumbar body's axis from its origin to its joint, about 64 mm
             for (int b : {low, up}) {
-                const Vec3 p = f.in_body(m, b, k, n);
-                if (p.z() < 0 || p.z() > 0.0643) continue;
-                inside = std::max(inside, kLumbarR - (std::hypot(p.x(), p.y()) - half));
+                const Vec3 q = f.in_body(m, b, k, n);
+                if (q.z() < 0 || q.z() > 0.0643) continue;
+                inside = std::max(inside, kLumbarR - (std::hypot(q.x(), q.y()) - half));
             }
         }
     }

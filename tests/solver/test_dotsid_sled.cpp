@@ -6,8 +6,9 @@
 // the thorax is struck first, the ribs rise before the spine and the pelvis, and the pelvis only
 // once its block arrives;
 // no block is crushed through its depth; and a sled of 32767 kg is a prescribed motion, so the
-// dummy ends carried at about the sled's speed. One run to kEnd = 35 ms: the 5 ms run-up and
-// 30 ms of impact (the T12 has caught up with the sled 28 ms after the run-up).
+// dummy ends carried at about the sled's speed. One run to kEnd = 30 ms of impact (the T12 has
+// caught up with the sled by 28 ms). The sled starts at its speed, its blocks' free foam nodes
+// with it (CONTROL_FE_MODEL INITIAL_MOTION; the first version of the deck had a 5 ms run-up).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -37,12 +38,11 @@ using namespace occ;
 namespace {
 
 const std::string kDeck = std::string(OCC_SOURCE_DIR) + "/decks/sled/sled_00_50_50.xml";
-constexpr double kRamp = 0.005;  // s: the run-up (SLED_RAMP): the sled free and at its speed from then on
-constexpr double kEnd = kRamp + 0.030;   // s: the test run's end (the T12 at the sled's speed 28 ms after the run-up)
+constexpr double kEnd = 0.030;   // s: the test run's end (the T12 at the sled's speed by 28 ms)
 constexpr double kDepth = 0.100;         // the blocks' depth, m (decks/sled/mesh)
 const std::string kThoraxBlock = "/Sled/ThoraxBlock_fem/Foam_prt", kAbdomenBlock = "/Sled/AbdomenBlock_fem/Foam_prt",
                   kPelvisBlock = "/Sled/PelvisBlock_fem/Foam_prt", kArmFoam = "/DoTSID/ArmFoam_L_fem/ArmFoam_prt",
-                  kPelvisSkin = "/DoTSID/Pelvis_fem/PelvisOutsideSkin_prt";
+                  kPelvisSkin = "/DoTSID/Pelvis_fem/PelvisOutsideSkin_prt", kAbdomenSkin = "/DoTSID/Abdomen_fem/AbdomenSkin_prt";
 
 solver::Model compile_deck() {
     parser::Deck deck = parser::read_deck(kDeck);
@@ -61,32 +61,8 @@ std::vector<int> part_nodes(const solver::Model& m, const std::string& part) {
     return nodes;
 }
 
-// The extreme y of a part's nodes at the start (the struck side is +y), moved out by half a
-// shell's thickness: its contact face. outer: the largest y (the dummy's), else the smallest
-// (a block's struck face).
-double face_y(const solver::Model& m, const std::string& part, bool outer) {
-    double y = outer ? -1e9 : 1e9, half = 0;
-    for (const auto& b : m.fe.blocks) {
-        const auto& p = m.fe.parts[static_cast<std::size_t>(b.part)];
-        if (p.name != part) continue;
-        if (b.formulation == solver::fe::Formulation::Shell4 || b.formulation == solver::fe::Formulation::Shell3)
-            half = 0.5 * m.fe.properties[static_cast<std::size_t>(p.property)].thickness;
-        for (int n : b.nodes) {
-            const double yn = m.fe.x0[3 * static_cast<std::size_t>(n) + 1];
-            y = outer ? std::max(y, yn) : std::min(y, yn);
-        }
-    }
-    return outer ? y + half : y - half;
-}
-
-std::pair<double, double> z_range(const solver::Model& m, const std::string& part) {
-    double lo = 1e9, hi = -1e9;
-    for (int n : part_nodes(m, part)) {
-        const double z = m.fe.x0[3 * static_cast<std::size_t>(n) + 2];
-        lo = std::min(lo, z), hi = std::max(hi, z);
-    }
-    return {lo, hi};
-}
+using occ::solver::testing::face_y;
+using occ::solver::testing::z_range;
 
 // The first sample from which |x| stays above `level` for three samples (the size when never):
 // test_deck_util.hpp's onset, as a sample index.
@@ -101,8 +77,7 @@ struct SledRun {
     std::shared_ptr<void> cleanup;
     std::unique_ptr<output::RunFile> file;
     double mass = 0;    // the impactor's: the /Sled bodies (with their supported nodes) and the free foam nodes
-    double speed = 0;   // its speed at the end of the run-up
-    std::size_t free = 0;   // the first output sample of the free sled (t >= kRamp)
+    double speed = 0;   // its speed at the start
 };
 
 // One run of the deck to kEnd, the outputs at every multibody step (the momentum check integrates
@@ -132,9 +107,7 @@ const SledRun& sled_run() {
                     static_cast<long long>(run.result.steps));
         run.cleanup = std::shared_ptr<void>(nullptr, [out](void*) { fs::remove(out); });
         run.file = std::make_unique<output::RunFile>(out.string());
-        const std::vector<double> t = run.file->time();
-        while (run.free < t.size() && t[run.free] < kRamp - 1e-9) ++run.free;
-        run.speed = -run.file->component("Sled_vel", "Y")[run.free];
+        run.speed = -run.file->component("Sled_vel", "Y").front();
         return run;
     }();
     return r;
@@ -147,9 +120,10 @@ const SledRun& sled_run() {
 // thresholds, which compiles the LGI deck and so never sees these parts); the blocks' struck
 // faces lie ahead of the thorax block's by the stagger code 00/50/50 (to 1e-9 m: the deck's
 // arithmetic), each block is its mesh's 100 mm deep, the first block to arrive is 2 mm
-// (SLED_GAP) from what it strikes when the run-up ends, and the thorax block is that one (the arm foam stands 85 mm
-// proud of the pelvis skin, more than the pelvis block's 50 mm lead); the abdomen block passes
-// between the pelvis and the arm foam; the impactor weighs the thesis' 32767 kg, the sled body,
+// (SLED_GAP) from what it strikes at the start, and the thorax block is that one (the arm foam
+// stands 85 mm proud of the pelvis skin, more than the pelvis block's 50 mm lead, and 96 mm proud
+// of the abdominal insert); the abdomen block passes between the pelvis and the arm foam, within
+// the insert's height; the impactor weighs the thesis' 32767 kg, the sled body,
 // plates and foam together (to 1e-12 relative).
 TEST(DotsidSled, BarrierPartsStartWellShapedWhereTheStaggerPutsThem) {
     const std::string test = occ_test::current_test();
@@ -171,15 +145,18 @@ TEST(DotsidSled, BarrierPartsStartWellShapedWhereTheStaggerPutsThem) {
     for (const std::string& b : {kThoraxBlock, kAbdomenBlock, kPelvisBlock}) {
         EXPECT_NEAR(face_y(m, b, true) - face_y(m, b, false), kDepth, 1e-9) << b;
     }
-    const double gap_thorax = yt - face_y(m, kArmFoam, true), gap_pelvis = yp - face_y(m, kPelvisSkin, true);
-    // the run-up's travel under the triangular pulse is v0 T / 2: 2 mm left when the sled is free
-    const double runup = 10.2 * kRamp / 2;
-    occ_test::record(test, "|thorax block to arm foam at the start, less the run-up, - 2 mm|, m", std::abs(gap_thorax - runup - 0.002), 1e-9, "m");
-    EXPECT_NEAR(gap_thorax - runup, 0.002, 1e-9);
+    const double gap_thorax = yt - face_y(m, kArmFoam, true), gap_pelvis = yp - face_y(m, kPelvisSkin, true),
+                 gap_abdomen = ya - face_y(m, kAbdomenSkin, true);
+    occ_test::record(test, "|thorax block to arm foam at the start - 2 mm|, m", std::abs(gap_thorax - 0.002), 1e-9, "m");
+    EXPECT_NEAR(gap_thorax, 0.002, 1e-9);
     EXPECT_GT(gap_pelvis, gap_thorax + 0.02) << "the pelvis block would strike first";
-    const auto abdomen = z_range(m, kAbdomenBlock), pelvis = z_range(m, kPelvisSkin), arm = z_range(m, kArmFoam);
+    EXPECT_GT(gap_abdomen, gap_thorax + 0.02) << "the abdomen block would strike first";
+    const auto abdomen = z_range(m, kAbdomenBlock), pelvis = z_range(m, kPelvisSkin), arm = z_range(m, kArmFoam),
+               insert = z_range(m, kAbdomenSkin);
     EXPECT_LT(pelvis.second, abdomen.first);
     EXPECT_GT(arm.first, abdomen.second);
+    EXPECT_LT(insert.first, abdomen.first);
+    EXPECT_GT(insert.second, abdomen.second);
     double mass = 0;
     for (const auto& b : m.bodies)
         if (b.name.rfind("/Sled/", 0) == 0) mass += b.mass;
@@ -200,24 +177,23 @@ namespace {
 // few m/s where the face is struck, zero behind it: below 0.4 % of the ~800 N s it passes on).
 void sled_loses_the_blocks_impulse(const SledRun& r, const std::string& test) {
     const std::vector<double> t = r.file->time(), v = r.file->component("Sled_vel", "Y");
-    double impulse = 0, before = 0;
-    for (const char* c : {"ThoraxBlock_load", "ThoraxBlock_rib_load", "PelvisBlock_load", "AbdomenBlock_pelvis_load", "AbdomenBlock_arm_load"}) {
+    double impulse = 0;
+    for (const char* c : {"ThoraxBlock_load", "ThoraxBlock_rib_load", "PelvisBlock_load", "AbdomenBlock_load",
+                          "AbdomenBlock_pelvis_load", "AbdomenBlock_arm_load"}) {
         const std::vector<double> f = r.file->component(c, "Y");
-        for (std::size_t i = 1; i < t.size(); ++i) (i <= r.free ? before : impulse) += 0.5 * (t[i] - t[i - 1]) * (f[i] + f[i - 1]);
+        for (std::size_t i = 1; i < t.size(); ++i) impulse += 0.5 * (t[i] - t[i - 1]) * (f[i] + f[i - 1]);
     }
-    EXPECT_EQ(before, 0.0) << "a block touched the dummy during the run-up";
-    const double dp = r.mass * (v.back() - v[r.free]);   // along y: v0 < 0, slowing: dp > 0
+    const double dp = r.mass * (v.back() - v.front());   // along y: v0 < 0, slowing: dp > 0
     ASSERT_GT(dp, 100.0);
     const double err = std::abs(dp + impulse) / dp;
     std::printf("sled: momentum change %.2f N s, the blocks' impulse on the dummy %.2f N s, speed loss %.4f m/s\n", dp, -impulse,
-                v.back() - v[r.free]);
+                v.back() - v.front());
     occ_test::record(test, "sled momentum change vs its blocks' contact impulse", err, 0.01, "relative");
     EXPECT_LT(err, 0.01) << "dp " << dp << " impulse " << impulse;
 }
 
 // Energy: kinetic + internal + hourglass + contact (friction and the penalty's damping) +
-// restraint + potential balance the external work, from the end of the run-up on, to 0.5 % of
-// the work the sled did (its
+// restraint + potential balance the external work to 0.5 % of the work the sled did (its
 // kinetic energy lost: 32767 kg keeps 99.5 % of its 1.7 MJ, so the errors, which scale with the
 // work done on the dummy, are judged against that work, as the EBS test does); neither the
 // contacts nor the hourglass control give back more than they took (above -0.1 % of it); the
@@ -226,18 +202,12 @@ void energy_balances_on_the_sleds_work(const SledRun& r, const std::string& test
     const std::vector<double> bal = r.file->energy("balance_error"), hg = r.file->energy("hourglass"),
                               contact = r.file->energy("contact"), v = r.file->component("Sled_vel", "Y"),
                               te = r.file->energy_time();
-    // the impact's balance: what the error grows by from the end of the run-up on (the run-up's
-    // 1.7 MJ of external work integrated over 500 steps carries its own order-h error, which is
-    // the rail's and the sled's, not the dummy's)
-    std::size_t free = 0;
-    while (free < te.size() && te[free] < kRamp - 1e-9) ++free;
-    ASSERT_LT(free, te.size());
+    ASSERT_FALSE(te.empty());
     double worst = 0, hg_low = 0, contact_low = 0;
-    for (std::size_t i = free; i < bal.size(); ++i) worst = std::max(worst, std::abs(bal[i] - bal[free]));
-    std::printf("sled: balance error at the end of the run-up %.3f J\n", bal[free]);
+    for (std::size_t i = 0; i < bal.size(); ++i) worst = std::max(worst, std::abs(bal[i] - bal.front()));
     for (double h : hg) hg_low = std::min(hg_low, h);
     for (double c : contact) contact_low = std::min(contact_low, c);
-    const double W = 0.5 * r.mass * (v[r.free] * v[r.free] - v.back() * v.back());
+    const double W = 0.5 * r.mass * (v.front() * v.front() - v.back() * v.back());
     std::printf("sled: work on the dummy %.1f J, balance error %.3f J, lowest contact %.3f J, lowest hourglass %.3f J\n", W, worst,
                 contact_low, hg_low);
     ASSERT_GT(W, 1000.0);
@@ -258,10 +228,11 @@ void energy_balances_on_the_sleds_work(const SledRun& r, const std::string& test
 // by the sled's travel less the struck point's own lateral travel (a point of its body), to
 // 2 mm (the EBS test's: the 1 N threshold may see a first touch a sample late, and a face
 // deforms before its block arrives when the body under it is already loaded); the thorax block
-// strikes first (2 mm after the run-up: 0.2 ms at 10.2 m/s), the pelvis block after the sled's 50 mm stagger
-// less the 85 - 50 mm the arm foam stands proud (37 mm: 3.6 ms). The abdomen block strikes
-// nothing (no abdomen yet): below 1 N throughout the test's 35 ms (in the deck's 60 ms run the
-// arm foam and the pelvis' top, carried and turned, first brush it at 43 ms).
+// strikes first (2 mm: 0.2 ms at 10.2 m/s), the pelvis block after the sled's 50 mm stagger
+// less the 85 - 50 mm the arm foam stands proud (37 mm: 3.6 ms), the abdomen block the abdominal
+// insert after 48 mm (4.7 ms; the insert is free, its point taken on the pelvis it rests on).
+// The abdomen block's contacts with the pelvis skin and the arm foam (what might move into its
+// path) stay below 1 N throughout the test's 30 ms.
 struct Strike {
     std::string load, block, target, body_pos;
 };
@@ -271,7 +242,8 @@ std::map<std::string, std::size_t> contacts_start_when_the_geometry_closes(const
     for (std::size_t i = 1; i < t.size(); ++i) travel[i] = travel[i - 1] - 0.5 * (t[i] - t[i - 1]) * (v[i] + v[i - 1]);
     std::map<std::string, std::size_t> on;
     for (const Strike& s : {Strike{"ThoraxBlock_load", kThoraxBlock, kArmFoam, "ArmFoamFace_pos"},
-                            Strike{"PelvisBlock_load", kPelvisBlock, kPelvisSkin, "PelvisSide_pos"}}) {
+                            Strike{"PelvisBlock_load", kPelvisBlock, kPelvisSkin, "PelvisSide_pos"},
+                            Strike{"AbdomenBlock_load", kAbdomenBlock, kAbdomenSkin, "AbdomenSide_pos"}}) {
         const double gap = face_y(r.model, s.block, false) - face_y(r.model, s.target, true);
         EXPECT_GT(gap, 0.0) << s.load << " starts penetrating";
         const std::size_t i = onset(t, r.file->component(s.load, "RES"), 1.0);
@@ -289,7 +261,7 @@ std::map<std::string, std::size_t> contacts_start_when_the_geometry_closes(const
     for (const char* c : {"AbdomenBlock_pelvis_load", "AbdomenBlock_arm_load"}) {
         double worst = 0;
         for (double f : r.file->component(c, "RES")) worst = std::max(worst, std::abs(f));
-        occ_test::record(test, std::string(c) + " (strikes nothing), peak N", worst, 1.0, "N");
+        occ_test::record(test, std::string(c) + " (nothing in its path), peak N", worst, 1.0, "N");
         EXPECT_LT(worst, 1.0) << c;
     }
     return on;
@@ -304,7 +276,7 @@ std::map<std::string, std::size_t> contacts_start_when_the_geometry_closes(const
 // step and was the softest link once the arm foam bottomed out (docs/dotsid.md 10.3). With the
 // dummy's FE_MAX_STEP of 5 us the ribs rise at 6.1 ms, the pelvis at 9.3 ms, the T12 at 12.0 ms.
 void events_in_their_order(const SledRun& r, const std::string& test, const std::map<std::string, std::size_t>& on) {
-    ASSERT_EQ(on.size(), 2u);
+    ASSERT_EQ(on.size(), 3u);
     const std::vector<double> t = r.file->time();
     EXPECT_LT(on.at("ThoraxBlock_load"), on.at("PelvisBlock_load"));
     const double g = 9.81;
@@ -374,7 +346,7 @@ void blocks_crush_within_their_depth(const SledRun& r, const std::string& test) 
 //   (both at one speed); 0.9 v0 needs M > 9 m = 750 kg, the EBS' 720 kg that the thesis found
 //   the threshold above which the dummy's response stops changing (figure 6.1). The contacts
 //   only push, so a part still slower than the sled is still pressed by its block: by kEnd the
-//   blocks have carried both up (the pelvis 20 ms, the T12 28 ms after the run-up in the deck's run).
+//   blocks have carried both up (the pelvis by 20 ms, the T12 by 28 ms in the deck's run).
 // - 1.5: a part ends faster than the sled by what the crushed foams give back as they unload
 //   (the sled frame's restitution e: v = v0 (1 + e)); their hysteresis (HYS_MODEL 2, unloading
 //   along the stiffer of the initial and the densified slope) returns the elastic part
@@ -393,7 +365,7 @@ void dummy_ends_at_the_sleds_speed(const SledRun& r, const std::string& test) {
         EXPECT_LT(ratio, 1.5) << out;
     }
     const std::vector<double> v = r.file->component("Sled_vel", "Y");
-    const double dv = v.back() - v[r.free], m_eff = r.mass * dv / (r.speed - dv);
+    const double dv = v.back() - v.front(), m_eff = r.mass * dv / (r.speed - dv);
     std::printf("sled speed loss %.4f m/s: dummy effective mass %.1f kg\n", dv, m_eff);
     occ_test::record(test, "dummy effective mass from the sled's speed loss, kg", m_eff, 83.2 * 1.5, "kg");
     EXPECT_GT(m_eff, 25.0);
@@ -409,9 +381,8 @@ TEST(DotsidSled, PlausibleWhateverTheCalibration) {
     ASSERT_TRUE(r.result.completed) << r.result.message;
     const std::string test = occ_test::current_test();
     EXPECT_NEAR(r.mass, 32767, 1e-6);
-    // the run-up's impulse M v0 brought the impactor to its speed (its free foam nodes ringing by
-    // a few mm/s about it)
-    EXPECT_NEAR(r.speed, 10.2, 1e-3);
+    // the initial speed (INITIAL.JOINT_VEL; the free foam nodes with it)
+    EXPECT_NEAR(r.speed, 10.2, 1e-9);
     {
         SCOPED_TRACE("momentum");
         sled_loses_the_blocks_impulse(r, test);

@@ -106,24 +106,7 @@ double dummy_impulse(const VehicleRun& r) {
 }
 
 using occ::solver::testing::onset_index;
-
-// The extreme y of a part's nodes at the start (the struck side is +y).
-double part_y(const solver::Model& m, const std::string& part, bool outer) {
-    double y = outer ? -1e9 : 1e9, half = 0;
-    bool found = false;
-    for (const auto& b : m.fe.blocks) {
-        const auto& p = m.fe.parts[static_cast<std::size_t>(b.part)];
-        if (p.name != part) continue;
-        found = true;
-        if (b.formulation == solver::fe::Formulation::Shell4) half = 0.5 * m.fe.properties[static_cast<std::size_t>(p.property)].thickness;
-        for (int n : b.nodes) {
-            const double yn = m.fe.x0[3 * static_cast<std::size_t>(n) + 1];
-            y = outer ? std::max(y, yn) : std::min(y, yn);
-        }
-    }
-    EXPECT_TRUE(found) << "no part " << part;
-    return outer ? y + half : y - half;
-}
+using occ::solver::testing::face_y;
 
 const std::string kArmFoam = "/DoTSID/ArmFoam_L_fem/ArmFoam_prt", kPelvisSkin = "/DoTSID/Pelvis_fem/PelvisOutsideSkin_prt",
                   kTrim = "/Vehicle/Door_fem/DoorTrim_prt", kArmrest = "/Vehicle/Armrest_fem/ArmrestFace_prt";
@@ -175,7 +158,7 @@ std::vector<double> door_strikes(const VehicleRun& r, const std::string& test, c
         const std::vector<double> v = r.file->component(s.velocity, "Y");
         std::vector<double> travel(t.size(), 0.0);
         for (std::size_t i = 1; i < t.size(); ++i) travel[i] = travel[i - 1] - 0.5 * (t[i] - t[i - 1]) * (v[i] + v[i - 1]);
-        const double gap = part_y(r.model, s.door_part, false) - part_y(r.model, s.dummy_part, true);
+        const double gap = face_y(r.model, s.door_part, false) - face_y(r.model, s.dummy_part, true);
         EXPECT_GT(gap, 0.05) << r.label << " " << s.load;
         const std::size_t i = onset_index(r.file->component(s.load, "RES"), 1.0);
         EXPECT_LT(i, t.size()) << r.label << ": " << s.load << " never starts (gap " << gap << " m)";
