@@ -23,6 +23,8 @@
   <SYSTEM.MODEL ID="1" NAME="DoTSID" DESCRIPTION="hybrid DoTSID, 50th percentile male, seated reference position">
     <INCLUDE FILE="dotsid_skeleton.xml"/>
     <INCLUDE FILE="dotsid_rib_cage.xml"/>
+    <!-- the rigid parts' NULL geometry (massless surfaces on their bodies, for contacts): docs/dotsid.md 9.7 -->
+    <INCLUDE FILE="dotsid_null_geometry.xml"/>
 
     <!-- ========================= lower torso: pelvis flesh and skin ========================= -->
     <FE_MODEL ID="1" NAME="Pelvis_fem">

@@ -1,5 +1,5 @@
 // dotsid_mesh: writes the finite-element meshes of the hybrid DoTSID, of the linear guided
-// impactor (LGI) and of the sled barrier's foam blocks as MADYMO_INCLUDE files: node and element tables and the GROUP_FE node sets
+// impactor (LGI), of the sled barrier's foam blocks and the NULL geometry of the dummy's rigid parts as MADYMO_INCLUDE files: node and element tables and the GROUP_FE node sets
 // the decks support or load. Materials, properties, parts' physics and supports are in the
 // decks (decks/dotsid/dotsid_dummy.xml, decks/lgi/lgi_impactor.xml); this program owns only
 // geometry. Every dimension is documented in docs/dotsid.md section 9; each mesh is written in
@@ -402,6 +402,137 @@ void write_sled_meshes(const std::filesystem::path& out) {
           sled_foam_block(0.300, 0.225, 0.100, 12, 4, 9));
 }
 
+// ---------------------------------------------------------------------------------------
+// NULL geometry of the rigid parts (docs/dotsid.md section 9.7): closed quadrilateral surfaces
+// (MEM4, MATERIAL.NULL in decks/dotsid/dotsid_null_geometry.xml), each in its body's frame, every
+// node supported on the body: zero mass, they move with it. Each is a rounded box: the box of
+// half-extents h + r about a centre with its edges and corners rounded by radii r (per axis: an
+// elliptical rounding; h = 0 on two axes makes a cylinder, on all three an ellipsoid), meshed as the
+// surface grid of that box mapped onto it: flat faces in cells of about `cell`, each rounding band
+// split equiangularly on its quarter arc (the cube-sphere's mapping, whose corner cells meet at
+// 120 degrees: scaled Jacobian 0.87 on a sphere).
+// ---------------------------------------------------------------------------------------
+
+// The grid lines of one axis: the rounding band below -h, the flat part [-h, h], the band above h
+// (as offsets from the centre, in the box's coordinate: h + r tan(angle) in a band).
+std::vector<double> rounded_lines(double h, double r, double cell) {
+    const double kQuarter = std::atan(1.0);   // the band's 45 degrees of arc on each face
+    const int band = std::max(1, static_cast<int>(std::lround(r * kQuarter / cell)));
+    const int flat = h > 0 ? std::max(1, static_cast<int>(std::lround(2 * h / cell))) : 0;
+    std::vector<double> v;
+    for (int i = band; i >= 1; --i) v.push_back(-h - r * std::tan(kQuarter * i / band));
+    if (flat == 0) v.push_back(0.0);
+    for (int i = 0; flat > 0 && i <= flat; ++i) v.push_back(-h + 2 * h * i / flat);
+    for (int i = 1; i <= band; ++i) v.push_back(h + r * std::tan(kQuarter * i / band));
+    return v;
+}
+
+// The closed surface of the box with grid lines xs, ys, zs: its six faces' cells as
+// quadrilaterals ordered outward, part `part`, each grid node on it mapped by `map`. Nodes in
+// grid order (z slowest).
+void box_surface(Mesh& m, const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<double>& zs,
+                 int part, const std::function<P3(double, double, double)>& map) {
+    const std::array<int, 3> n{static_cast<int>(xs.size()), static_cast<int>(ys.size()), static_cast<int>(zs.size())};
+    std::vector<int> index(static_cast<size_t>(n[0] * n[1] * n[2]), -1);
+    auto grid = [&](const std::array<int, 3>& g) { return static_cast<size_t>(g[0] + n[0] * (g[1] + n[1] * g[2])); };
+    for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i) {
+                if (i > 0 && i + 1 < n[0] && j > 0 && j + 1 < n[1] && k > 0 && k + 1 < n[2]) continue;   // inside
+                index[grid({i, j, k})] = static_cast<int>(m.nodes.size());
+                m.nodes.push_back(map(xs[static_cast<size_t>(i)], ys[static_cast<size_t>(j)], zs[static_cast<size_t>(k)]));
+            }
+    // Face normal to axis a at its low or high end; its cells in the axes a1 = a + 1, a2 = a + 2
+    // (cyclic), whose cross product is +a: counter-clockwise seen from outside at the high end,
+    // reversed at the low end.
+    for (int a = 0; a < 3; ++a)
+        for (int side = 0; side < 2; ++side) {
+            const int a1 = (a + 1) % 3, a2 = (a + 2) % 3;
+            for (int p = 0; p + 1 < n[a1]; ++p)
+                for (int q = 0; q + 1 < n[a2]; ++q) {
+                    auto node = [&](int pp, int qq) {
+                        std::array<int, 3> g{};
+                        g[a] = side ? n[a] - 1 : 0, g[a1] = pp, g[a2] = qq;
+                        return index[grid(g)];
+                    };
+                    std::array<int, 4> quad{node(p, q), node(p + 1, q), node(p + 1, q + 1), node(p, q + 1)};
+                    if (!side) std::swap(quad[1], quad[3]);
+                    m.quad.push_back(quad);
+                    m.quad_part.push_back(part);
+                }
+        }
+}
+
+// A rounded box's surface (part 1) about centre c with flat half-extents h and rounding radii r,
+// cells of about `cell`; node set `nodes` (all of them: the support).
+Mesh rounded_box(P3 c, P3 h, P3 r, double cell, const std::string& nodes) {
+    Mesh m;
+    const std::vector<double> xs = rounded_lines(h.x, r.x, cell), ys = rounded_lines(h.y, r.y, cell),
+                              zs = rounded_lines(h.z, r.z, cell);
+    box_surface(m, xs, ys, zs, 1, [=](double u, double v, double w) {
+        // the nearest point of the flat box, and the way out of it in radii
+        const double ku = std::clamp(u, -h.x, h.x), kv = std::clamp(v, -h.y, h.y), kw = std::clamp(w, -h.z, h.z);
+        const double du = (u - ku) / r.x, dv = (v - kv) / r.y, dw = (w - kw) / r.z;
+        const double d = std::sqrt(du * du + dv * dv + dw * dw);   // > 0: the grid is on the outer box
+        return P3{c.x + ku + r.x * du / d, c.y + kv + r.y * dv / d, c.z + kw + r.z * dw / d};
+    });
+    std::vector<int> all(m.nodes.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    m.node_sets.push_back({nodes, all});
+    return m;
+}
+
+// Each rigid part's shape: dimensions and their reasons in docs/dotsid.md section 9.7 (body frames
+// of section 1; the seated 50th percentile male of section 3). A shape symmetric about its body's
+// x-z plane serves both sides (the legs).
+void write_null_geometry(const std::filesystem::path& out) {
+    const std::string frame = " frame: NULL geometry (part 1, QUAD4 MEM4), every node supported (node set ";
+    auto put = [&](const char* file, const std::string& what, const std::string& nodes, const Mesh& m) {
+        write(out / "dotsid/mesh" / file, what + frame + nodes + ").", m);
+    };
+    // head: an ellipsoid 200 x 155 x 240 mm about the occipital pin's frame, its top the vertex
+    // (0.155 above the pin), centred 12 mm ahead of the pin (the head's CoG x)
+    put("null_head.xml", "DoTSID head, Head_bod", "HeadNull_nod",
+        rounded_box({0.012, 0, 0.035}, {0, 0, 0}, {0.100, 0.0775, 0.120}, 0.025, "HeadNull_nod"));
+    // neck: a cylinder of radius 40 mm from the neck bracket to the occipital pin (0.1212), its
+    // end edges rounded 10 mm
+    put("null_neck.xml", "DoTSID neck, Neck_bod", "NeckNull_nod",
+        rounded_box({0, 0, 0.0606}, {0, 0, 0.0506}, {0.040, 0.040, 0.010}, 0.015, "NeckNull_nod"));
+    // lumbar column: two cylinders of radius 38 mm (the abdominal insert's hole surfaces'), each
+    // one lumbar body's 64.3 mm, ends rounded 8 mm
+    put("null_lumbar_low.xml", "DoTSID lumbar spine, lower half, Lumbar_low_bod", "LumbarNull_nod",
+        rounded_box({-0.0012, 0, 0.03215}, {0, 0, 0.02415}, {0.038, 0.038, 0.008}, 0.015, "LumbarNull_nod"));
+    put("null_lumbar_up.xml", "DoTSID lumbar spine, upper half, Lumbar_up_bod", "LumbarNull_nod",
+        rounded_box({0.0012, 0, 0.03215}, {0, 0, 0.02415}, {0.038, 0.038, 0.008}, 0.015, "LumbarNull_nod"));
+    // thoracic spine box: 90 mm front to back (x -0.075 .. 0.015, about the T1 and T12 sensors'
+    // x = -0.030), 80 mm wide (the damper mount on its side at y = 0.040), from the thorax-lumbar
+    // adaptor (z = 0) to 10 mm under the neck bracket (0.3205); edges rounded 15 mm
+    put("null_thoracic_spine.xml", "DoTSID thoracic spine box, Thorax_bod", "SpineBoxNull_nod",
+        rounded_box({-0.030, 0, 0.15525}, {0.030, 0.025, 0.14025}, {0.015, 0.015, 0.015}, 0.015, "SpineBoxNull_nod"));
+    // upper leg bone: a round bar of radius 20 mm along the femur's x from the hip ball (20 mm
+    // behind the hip centre) to the post-knee hinge (0.367), hemispherical ends
+    put("null_femur.xml", "DoTSID upper leg bone (left and right), Femur_L_bod / Femur_R_bod", "FemurNull_nod",
+        rounded_box({0.1735, 0, 0}, {0.1735, 0, 0}, {0.020, 0.020, 0.020}, 0.020, "FemurNull_nod"));
+    // knee (post knee and knee cap): 120 x 100 x 110 mm from 10 mm behind the post-knee hinge to
+    // 45 mm ahead of the knee pivot (0.065), about the post knee's CoG; edges rounded 20 mm
+    put("null_knee.xml", "DoTSID knee (post knee and knee cap, left and right), PostKnee_L_bod / PostKnee_R_bod",
+        "KneeNull_nod", rounded_box({0.050, 0, 0.005}, {0.040, 0.030, 0.035}, {0.020, 0.020, 0.020}, 0.020, "KneeNull_nod"));
+    // lower leg: an elliptical cylinder 100 mm deep (x) and 90 mm wide from the knee pivot down to
+    // 17 mm above the ankle pivot (z 0 .. -0.400), about the tibia's CoG x; ends rounded 30 mm
+    put("null_lower_leg.xml", "DoTSID lower leg (left and right), Tibia_L_bod / Tibia_R_bod", "LowerLegNull_nod",
+        rounded_box({0.010, 0, -0.200}, {0, 0, 0.170}, {0.050, 0.045, 0.030}, 0.025, "LowerLegNull_nod"));
+    // foot: 260 x 100 x 80 mm, from 60 mm behind the ankle pivot to the toes, the sole 80 mm below
+    // the pivot (the heel 0.41 m under the seat, section 3); edges rounded 20 mm
+    put("null_foot.xml", "DoTSID foot (left and right), Foot_L_bod / Foot_R_bod", "FootNull_nod",
+        rounded_box({0.070, 0, -0.040}, {0.110, 0.030, 0.020}, {0.020, 0.020, 0.020}, 0.020, "FootNull_nod"));
+    // damper cylinder: radius 20 mm, 70 mm along y from its mount (the body's inertia, section
+    // 2.3); rod end and clevis: radius 8 mm, 70 mm from the clevis pin back into the cylinder
+    put("null_damper.xml", "DoTSID damper cylinder, Damper_bod", "DamperNull_nod",
+        rounded_box({0, 0.035, 0}, {0, 0.030, 0}, {0.020, 0.005, 0.020}, 0.010, "DamperNull_nod"));
+    put("null_damper_rod.xml", "DoTSID damper rod end, DamperRod_bod", "DamperRodNull_nod",
+        rounded_box({0, -0.035, 0}, {0, 0.031, 0}, {0.008, 0.004, 0.008}, 0.006, "DamperRodNull_nod"));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -425,6 +556,7 @@ int main(int argc, char** argv) {
         write(out / "vehicle/mesh/armrest_face.xml",
               "Vehicle armrest face (part 1, QUAD4), armrest body frame (the seat frame at the start), normal -y.", armrest_face());
         write_sled_meshes(out);
+        write_null_geometry(out);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "dotsid_mesh: %s\n", e.what());
         return 1;
