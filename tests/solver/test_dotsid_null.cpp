@@ -303,8 +303,9 @@ namespace {
 
 // One FE model: a 0.1 m ISOLIN cube (E 1 MPa, rho 1000: c = 32 m/s, a step of about 3 ms) and,
 // when `with_null`, a 1 mm square of NULL membrane supported on the body beside it, with the
-// source's leg contact stiffness (CONTACT_E 2.5e7, table F1): were it an element with a step,
-// its own (1 mm at that modulus and no density) would be the model's.
+// source's leg contact stiffness (CONTACT_E 2.5e7, table F1) and a mass (DENSITY_NULL 100: a
+// massless element has no step at all): were it an element with a step, its own (1 mm at
+// c = 500 m/s: 2 us) would be the model's.
 solver::Model cube_deck(bool with_null) {
     std::ostringstream o;
     o << "<MADYMO RELEASE=\"R2021\">\n"
@@ -324,7 +325,7 @@ solver::Model cube_deck(bool with_null) {
       << "      <PROPERTY.SOLID8 ID=\"1\" NAME=\"Solid_prp\"/>\n"
       << "      <PART ID=\"1\" NAME=\"Cube_prt\" MATERIAL=\"Rubber_mat\" PROPERTY=\"Solid_prp\"/>\n";
     if (with_null)
-        o << "      <MATERIAL.NULL ID=\"2\" NAME=\"Null_mat\" CONTACT_E=\"2.5e7\" CONTACT_NU=\"0.3\"/>\n"
+        o << "      <MATERIAL.NULL ID=\"2\" NAME=\"Null_mat\" DENSITY_NULL=\"100\" CONTACT_E=\"2.5e7\" CONTACT_NU=\"0.3\"/>\n"
           << "      <PROPERTY.MEM4 ID=\"2\" NAME=\"Null_prp\" THICK=\"0.001\"/>\n"
           << "      <PART ID=\"2\" NAME=\"Null_prt\" MATERIAL=\"Null_mat\" PROPERTY=\"Null_prp\"/>\n"
           << "      <GROUP_FE NAME=\"Null_nod\" NODE_LIST=\"9:12\"/>\n"
