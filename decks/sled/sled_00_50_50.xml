@@ -21,11 +21,13 @@
   - No jacket: the thorax block strikes the arm foam directly (as the LGI and EBS decks).
   - The rest as the LGI decks: left side only, the legs hanging on their hips (no thigh flesh:
     the pelvis block meets only the pelvis skin), a frictionless rail.
-  - 55 ms of impact; the pelvis is at the sled's speed after about 20 ms, the T12 after 28 ms.
+  - 35 ms: the pelvis is at the sled's speed after about 20 ms, the T12 after 28 ms, the ribs
+    peak by 30 ms. The deck ran 55 ms before the abdomen block struck the abdominal insert; now a
+    skin element of the insert, crushed by the block, inverts at 37.7 ms (docs/dotsid.md 15.5).
 -->
 <MADYMO RELEASE="R2021">
   <RUNID>Hybrid DoTSID, sled with deformable barrier 00/50/50, 32767 kg at 10.2 m/s (thesis test 16)</RUNID>
-  <CONTROL_ANALYSIS.TIME TIME_START="0" TIME_END="0.055" TIME_STEP="1e-5" INT_MTH="EULER"/>
+  <CONTROL_ANALYSIS.TIME TIME_START="0" TIME_END="0.035" TIME_STEP="1e-5" INT_MTH="EULER"/>
   <CONTROL_OUTPUT TIME_STEP="1e-4" TIME_STEP_ANI="1e-3"/>
 
   <DEFINE VAR_NAME="SLED_XX" VALUE="0"/>
