@@ -3,6 +3,12 @@ include(GoogleTest)
 
 # One test program per room: every tests/<room>/*.cpp goes into test_<room>.
 foreach(room parser analysis output solver model fe contact cli)
+  # No test may hang CI. The solver room runs the DoTSID load cases: the sled's 30 ms
+  # (DotsidSled.PlausibleWhateverTheCalibration) takes 7 to 11 minutes on the 2-core machine.
+  set(room_timeout 600)
+  if(room STREQUAL "solver")
+    set(room_timeout 1500)
+  endif()
   file(GLOB room_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*.cpp)
   if(room_sources)
     add_executable(test_${room} ${room_sources})
@@ -14,7 +20,7 @@ foreach(room parser analysis output solver model fe contact cli)
     gtest_discover_tests(test_${room} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "OCC_VERIFICATION_LOG=${CMAKE_BINARY_DIR}/verification.tsv"
                  FIXTURES_REQUIRED verification_log
-                 TIMEOUT 600)  # no test may hang CI; the slowest takes ~20 s
+                 TIMEOUT ${room_timeout})
   endif()
 endforeach()
 

@@ -34,12 +34,15 @@
   - No curtain airbag, no window glass: the head strikes the pole if it reaches it
     (the head's ellipsoid, Head_cnt), nothing else.
   - The vehicle does not yaw or roll; no tyre friction; the door is rigid (one intrusion).
-  - TIME_END 70 ms: the head strikes the pole at 56 to 61 ms; at 74.5 ms an arm foam element,
-    crushed between the torso and the door and pole, inverts.
+  - TIME_END 43 ms: at 44.2 ms an arm foam element, crushed between the torso and the door and
+    pole, inverts (since the dummy's FE_MAX_STEP of 5 us stiffened the contacts; with the softer
+    penalty of session 9 the deck ran 70 ms and the element inverted at 74.5 ms). The head's strike
+    on the pole (56 to 61 ms in session 9's run) is not reached: HIC15 here is not the pole
+    strike's, until the arm foam's inversion is solved (docs/dotsid.md 16.7).
 -->
 <MADYMO RELEASE="R2021">
   <RUNID>Hybrid DoTSID, FMVSS 201 pole, 1697 kg at 29 km/h into a 254 mm pole (thesis 5.2)</RUNID>
-  <CONTROL_ANALYSIS.TIME TIME_START="0" TIME_END="0.07" TIME_STEP="1e-5" INT_MTH="EULER"/>
+  <CONTROL_ANALYSIS.TIME TIME_START="0" TIME_END="0.043" TIME_STEP="1e-5" INT_MTH="EULER"/>
   <CONTROL_OUTPUT TIME_STEP="1e-4" TIME_STEP_ANI="1e-3"/>
 
   <DEFINE VAR_NAME="VEH_MASS" VALUE="1697"/>

@@ -35,10 +35,13 @@
   - Both start 2 mm apart (the barrier's face 2 mm from the door's outer face).
   - The vehicle does not yaw or roll; no tyre friction; the door is rigid (one intrusion).
     The head has no window, curtain or B-pillar to strike: HIC is of its swing alone.
+  - TIME_END 36 ms: after the ribs' (30 ms) and the pelvis' (32.5 ms) peaks. At 37.2 ms an arm foam
+    element, crushed between the torso and the door trim, inverts (since the dummy's FE_MAX_STEP
+    of 5 us stiffened the contacts, docs/dotsid.md 10.3; the deck ran 50 ms before).
 -->
 <MADYMO RELEASE="R2021">
   <RUNID>Hybrid DoTSID, FMVSS 214, 1358 kg MDB at 48.1 km/h lateral into a 1697 kg vehicle (thesis 5.1)</RUNID>
-  <CONTROL_ANALYSIS.TIME TIME_START="0" TIME_END="0.05" TIME_STEP="1e-5" INT_MTH="EULER"/>
+  <CONTROL_ANALYSIS.TIME TIME_START="0" TIME_END="0.036" TIME_STEP="1e-5" INT_MTH="EULER"/>
   <CONTROL_OUTPUT TIME_STEP="1e-4" TIME_STEP_ANI="1e-3"/>
 
   <DEFINE VAR_NAME="VEH_MASS" VALUE="1697"/>
