@@ -13,7 +13,7 @@ out="out/$(basename "${deck%.xml}").h5"
 ./build/release/occusim check "$deck" > out/check.txt
 head -n 8 out/check.txt
 grep -A3 "initial position" out/check.txt
-echo "running $deck (about 100 s) ..."
+echo "running $deck (about 110 s) ..."
 ./build/release/occusim run "$deck" -o "$out" --quiet
 ./build/release/occusim post "$out" | tail -n +3
 echo "HDF5 results written to: $(pwd)/$out"
