@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <string>
@@ -112,6 +114,14 @@ inline std::pair<double, double> z_range(const Model& m, const std::string& part
             }
     if (lo > hi) throw std::runtime_error("z_range: no part " + part);
     return {lo, hi};
+}
+
+// A file's whole text (a deck to edit before compiling it).
+inline std::string slurp(const std::filesystem::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::ostringstream o;
+    o << f.rdbuf();
+    return o.str();
 }
 
 // A FUNCTION.XY as deck text; rows "x y\n x y\n".

@@ -44,12 +44,7 @@ solver::Model compile_deck(const std::string& path) {
     return solver::compile(ix);
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::ostringstream o;
-    o << f.rdbuf();
-    return o.str();
-}
+using occ::solver::testing::slurp;
 
 int body(const solver::Model& m, const std::string& name) {
     for (std::size_t i = 0; i < m.bodies.size(); ++i)

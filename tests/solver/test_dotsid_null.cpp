@@ -26,6 +26,7 @@
 #include "solver/model/compile.hpp"
 #include "solver/simulation.hpp"
 #include "support/verification.hpp"
+#include "test_deck_util.hpp"
 
 namespace fs = std::filesystem;
 using namespace occ;
@@ -75,12 +76,7 @@ solver::Model compile_text(const std::string& text, const std::string& name) {
     return solver::compile(ix);
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::ostringstream o;
-    o << f.rdbuf();
-    return o.str();
-}
+using occ::solver::testing::slurp;
 
 int model_index(const solver::Model& m, const std::string& name) {
     for (std::size_t i = 0; i < m.fe.models.size(); ++i)
